@@ -1,0 +1,65 @@
+#pragma once
+// Command-line plumbing shared by every subcommand: a cursor over the arguments, strict number
+// parsing, and the two error kinds that map to exit codes.
+// What it does NOT do: know any subcommand's flags.
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace skewlab::cli {
+
+/// A wrong flag or value: exit code 2, one line, and a pointer to --help.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Bad input data (an unreadable or invalid scene file, an unwritable output): exit code 1.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitInputError = 1;
+inline constexpr int kExitUsage = 2;
+
+/// Walks the arguments of one subcommand.
+class ArgCursor {
+ public:
+  explicit ArgCursor(std::vector<std::string> args) : args_(std::move(args)) {}
+  bool done() const { return index_ >= args_.size(); }
+  const std::string& peek() const { return args_[index_]; }
+  std::string take() { return args_[index_++]; }
+  /// The value after flag `flag` (the cursor is just past the flag). Accepts "--flag=value" too.
+  std::string value(std::string_view flag);
+  /// If the next argument is `flag` or starts with `flag=`, consumes it and returns its value.
+  std::optional<std::string> option(std::string_view flag);
+  /// If the next argument is exactly `flag`, consumes it.
+  bool flag(std::string_view flag);
+
+ private:
+  std::vector<std::string> args_;
+  std::size_t index_ = 0;
+};
+
+/// The whole string as a finite number ("1e-3", "-2", "0x1p-3" are fine; "1,5", "nan", "" are not).
+/// `what` names the value in the error message.
+double parseNumber(std::string_view text, std::string_view what);
+
+/// The whole string as an integer in [lo, hi].
+long long parseInteger(std::string_view text, std::string_view what, long long lo, long long hi);
+
+/// Comma-separated numbers ("2,1,1").
+std::vector<double> parseNumberList(std::string_view text, std::string_view what);
+
+/// Splits on a delimiter, keeping empty fields.
+std::vector<std::string_view> split(std::string_view text, char delimiter);
+
+/// Trims ASCII white space.
+std::string_view trim(std::string_view text);
+
+}  // namespace skewlab::cli

@@ -1,0 +1,56 @@
+#pragma once
+// Scene selection and parameter edits shared by `world`, `render` and `app`:
+//   --scene abc|PATH, --set NODE.FIELD=VALUE, --sweep NODE.FIELD=FROM:TO:STEPS, --mode POLICY.
+// What it does NOT do: evaluate or print anything.
+#include <skewlab/scene.hpp>
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace skewlab::cli {
+
+/// A preset name (see skewlab::presetNames) or a scene file path. Throws InputError for a file that
+/// cannot be read or is invalid, UsageError for a name that is neither a preset nor an existing file.
+Scene resolveScene(std::string_view spec);
+
+/// A settable parameter: NODE.FIELD[.COMPONENT], e.g. B.rotation.z, A.scale, B.shape.width.
+/// FIELD is position, rotation (Euler XYZ degrees), scale or shape; COMPONENT is x|y|z (width|height
+/// for shape). Without a component the value is a comma list (a single number for scale or shape
+/// means "all components").
+struct ParameterRef {
+  std::string node;
+  std::string field;
+  std::string component;  // empty: the whole field
+  std::string text() const;
+};
+
+/// Parses NODE.FIELD[.COMPONENT] and checks that the node exists in the scene. Throws UsageError.
+ParameterRef parseParameter(std::string_view text, const Scene& scene);
+
+/// Sets a parameter to the given numbers (one per component, or one for a whole scale/shape).
+/// Throws UsageError for a wrong count or an invalid value (a shape size <= 0).
+void setParameter(Scene& scene, const ParameterRef& ref, const std::vector<double>& values);
+
+/// Applies one --set assignment "NODE.FIELD[.COMPONENT]=VALUE[,VALUE...]". Throws UsageError.
+void applySet(Scene& scene, std::string_view assignment);
+
+/// --sweep NODE.FIELD.COMPONENT=FROM:TO:STEPS: STEPS >= 2 values from FROM to TO inclusive.
+struct SweepSpec {
+  ParameterRef parameter;
+  double from = 0;
+  double to = 0;
+  int steps = 0;
+  double valueAt(int step) const { return steps == 1 ? from : from + (to - from) * step / (steps - 1); }
+};
+
+/// Parses a sweep; the parameter must name a single component. Throws UsageError.
+SweepSpec parseSweep(std::string_view text, const Scene& scene);
+
+/// Checks a policy name against skewlab::policyCatalog(). Throws UsageError listing the valid names.
+std::string checkPolicy(std::string_view name);
+
+/// "chain|trs|..." from the catalogue, for help texts.
+std::string policyNamesJoined(std::string_view separator);
+
+}  // namespace skewlab::cli

@@ -1,0 +1,61 @@
+#pragma once
+// Inheritance policies: how a node's world transform follows from its parent's.
+//
+// A policy is one class that evaluates a whole hierarchy in a single front-to-back pass (parents
+// come before children, see hierarchy.hpp), so the cost is O(N) and the virtual call happens once
+// per evaluation, not per node. Adding a policy means adding one file under core/policies/ and one
+// row in core/policies/registry.cpp; no other policy changes.
+#include "hierarchy.hpp"
+
+#include <memory>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace skewlab {
+
+/// World matrices for every node of a hierarchy, indexed like the hierarchy.
+template <class Scalar> struct WorldMatrices {
+  std::vector<Mat4<Scalar>> world;
+};
+
+/// Base of every inheritance policy.
+template <class Scalar> class InheritancePolicy {
+ public:
+  virtual ~InheritancePolicy() = default;
+
+  /// The policy's name as used on the command line and in scene files (e.g. "chain").
+  virtual std::string_view name() const = 0;
+
+  /// Writes the world matrix of every node into `world` (world.size() == h.size()), reusing the
+  /// caller's buffer so per-frame updates allocate nothing. Stateful policies (temporal ones)
+  /// update their state here.
+  virtual void evaluateInto(const HierarchyT<Scalar>& h, std::span<Mat4<Scalar>> world) = 0;
+
+  /// Forgets any state carried between evaluations (a no-op for stateless policies).
+  virtual void reset() {}
+
+  /// Allocating convenience over evaluateInto.
+  WorldMatrices<Scalar> evaluate(const HierarchyT<Scalar>& h) {
+    WorldMatrices<Scalar> out{std::vector<Mat4<Scalar>>(static_cast<std::size_t>(h.size()))};
+    evaluateInto(h, out.world);
+    return out;
+  }
+};
+
+/// Catalogue entry of a policy, for --help text, UI lists and validation.
+struct PolicyInfo {
+  std::string_view name;
+  std::string_view summary;
+};
+
+/// Every policy the library provides, in presentation order. UIs list from here.
+std::span<const PolicyInfo> policyCatalog();
+
+/// A new policy object by name, or nullptr if the name is unknown.
+template <class Scalar> std::unique_ptr<InheritancePolicy<Scalar>> makePolicy(std::string_view name);
+
+/// Convenience: one stateless evaluation by name. Throws std::invalid_argument for an unknown name.
+template <class Scalar> WorldMatrices<Scalar> evaluateWorld(const HierarchyT<Scalar>& h, std::string_view policyName);
+
+}  // namespace skewlab

@@ -1,0 +1,27 @@
+# Test suites, all registered with CTest.
+#   skewlab_core_tests : doctest unit and property tests of core/   (label: core)
+#   tests/cli          : the skewlab executable driven as a user would (label: cli)
+#   tests/render       : golden-image tests of the renderer          (label: render)
+find_package(doctest CONFIG REQUIRED)
+include(doctest)
+
+file(GLOB SKEWLAB_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_executable(skewlab_core_tests ${SKEWLAB_CORE_TEST_SOURCES})
+target_link_libraries(skewlab_core_tests PRIVATE skewlab::core doctest::doctest)
+target_include_directories(skewlab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(skewlab_core_tests PRIVATE SKEWLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+skewlab_warnings(skewlab_core_tests)
+doctest_discover_tests(skewlab_core_tests PROPERTIES LABELS core)
+
+if(SKEWLAB_BUILD_APP)
+  add_subdirectory(cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+    add_subdirectory(render)
+  endif()
+endif()
+
+# skewlab::core is usable from another CMake project after `cmake --install`.
+add_test(NAME "install: find_package(skewlab) from a consumer project"
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+set_tests_properties("install: find_package(skewlab) from a consumer project" PROPERTIES LABELS install)

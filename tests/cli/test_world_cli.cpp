@@ -1,0 +1,164 @@
+// `skewlab world` as a user runs it: the JSON carries core's numbers; bad input exits 2 with one line.
+#include <doctest/doctest.h>
+
+#include "run_process.hpp"
+#include "test_support.hpp"
+
+#include <skewlab/diagnostics.hpp>
+#include <skewlab/policy.hpp>
+#include <skewlab/scene.hpp>
+
+#include <nlohmann/json.hpp>
+
+using namespace skewlab;
+using skewlab::test::runCommand;
+
+namespace {
+
+test::ProcessResult runSkewlab(const std::string& args) { return runCommand(std::string(SKEWLAB_EXE) + " " + args); }
+
+nlohmann::json parseJson(const test::ProcessResult& r) {
+  REQUIRE_MESSAGE(r.exitCode == 0, r.err);
+  return nlohmann::json::parse(r.out);
+}
+
+const nlohmann::json& nodeNamed(const nlohmann::json& doc, const std::string& name) {
+  for (const auto& n : doc["nodes"])
+    if (n["name"] == name) return n;
+  FAIL("no node " << name);
+  static nlohmann::json none;
+  return none;
+}
+
+}  // namespace
+
+TEST_CASE("world --json prints exactly the numbers core computes, at full float precision") {
+  for (const char* mode : {"chain", "trs"}) {
+    CAPTURE(mode);
+    const auto doc = parseJson(runSkewlab(std::string("world --scene abc --mode ") + mode + " --json"));
+    CHECK(doc["mode"] == mode);
+    const Scene abc = *makePreset("abc");
+    const auto world = evaluateWorld(abc.hierarchy, mode).world;
+    for (NodeIndex i = 0; i < abc.hierarchy.size(); ++i) {
+      const auto& n = nodeNamed(doc, abc.hierarchy[i].name);
+      CHECK(n["parent"] == (abc.hierarchy[i].parent == kNoParent ? nlohmann::json(nullptr)
+                                                                   : nlohmann::json(abc.hierarchy[abc.hierarchy[i].parent].name)));
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) CHECK(n["world"][r][c].get<float>() == world[i][c][r]);  // bit-exact float
+      const auto d = diagnoseBasis(world[i]);
+      CHECK(n["det"].get<float>() == d.det);
+      CHECK(n["axis_angles_deg"]["xy"].get<float>() == d.angleXYDeg);
+      CHECK(n["axis_lengths"][0].get<float>() == d.axisLengths.x);
+    }
+  }
+}
+
+TEST_CASE("world --json: abc's B translation is (4,2,0) in both modes; skewed under chain only") {
+  const auto chain = nodeNamed(parseJson(runSkewlab("world --scene abc --mode chain --json")), "B");
+  const auto trs = nodeNamed(parseJson(runSkewlab("world --scene abc --mode trs --json")), "B");
+  for (const auto* b : {&chain, &trs}) {
+    CHECK((*b)["world"][0][3].get<double>() == doctest::Approx(4.0));
+    CHECK((*b)["world"][1][3].get<double>() == doctest::Approx(2.0));
+    CHECK((*b)["world"][2][3].get<double>() == doctest::Approx(0.0));
+  }
+  CHECK(chain["axis_angles_deg"]["xy"].get<double>() == doctest::Approx(126.044).epsilon(1e-5));
+  CHECK(trs["axis_angles_deg"]["xy"].get<double>() == doctest::Approx(90.0).epsilon(1e-6));
+  CHECK(trs["axis_lengths"][0].get<double>() == doctest::Approx(2.0).epsilon(1e-6));
+  CHECK(trs["axis_lengths"][1].get<double>() == doctest::Approx(1.0).epsilon(1e-6));
+}
+
+TEST_CASE("world --set overrides parameters") {
+  const auto b = nodeNamed(parseJson(runSkewlab("world --scene abc --set B.rotation.z=0 --set A.scale=2,1,1 --json")), "B");
+  CHECK(b["axis_angles_deg"]["xy"].get<double>() == doctest::Approx(90.0));  // no rotation: no skew
+  const auto u = nodeNamed(parseJson(runSkewlab("world --scene abc --set A.scale=3 --json")), "B");
+  CHECK(u["axis_lengths"][0].get<double>() == doctest::Approx(3.0));  // uniform 3: a scaled rotation
+  CHECK(u["axis_angles_deg"]["xy"].get<double>() == doctest::Approx(90.0));
+}
+
+TEST_CASE("world --sweep lists every step in order") {
+  const auto doc = parseJson(runSkewlab("world --scene abc --sweep B.rotation.z=0:90:7 --json"));
+  REQUIRE(doc["steps"].size() == 7);
+  for (int i = 0; i < 7; ++i) {
+    CHECK(doc["steps"][i]["step"] == i);
+    CHECK(doc["steps"][i]["value"].get<double>() == doctest::Approx(15.0 * i));
+  }
+  // 0 and 90 degrees map the parent's scale axes onto themselves: no skew at the ends only.
+  CHECK(nodeNamed(doc["steps"][0], "B")["axis_angles_deg"]["xy"].get<double>() == doctest::Approx(90.0));
+  CHECK(nodeNamed(doc["steps"][6], "B")["axis_angles_deg"]["xy"].get<double>() == doctest::Approx(90.0).epsilon(1e-5));
+  CHECK(nodeNamed(doc["steps"][3], "B")["axis_angles_deg"]["xy"].get<double>() > 100.0);
+}
+
+TEST_CASE("world text output shows rows with translation in the last column") {
+  const auto r = runSkewlab("world --scene abc --mode chain");
+  REQUIRE(r.exitCode == 0);
+  CHECK(r.out.find("scene abc, mode chain") != std::string::npos);
+  CHECK(r.out.find("B  (child of A)") != std::string::npos);
+  CHECK(r.out.find("4.000000 ]") != std::string::npos);
+  CHECK(r.out.find("angles xy 126.044") != std::string::npos);
+}
+
+TEST_CASE("a scene file works like a preset") {
+  const auto dir = std::filesystem::temp_directory_path() / ("skewlab-cli-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "mine.json";
+  {
+    std::ofstream(file) << R"({"format": "skewlab-scene", "version": 1, "name": "mine",
+      "nodes": [{"name": "P", "scale": [2, 1, 1]}, {"name": "K", "parent": "P", "position": [2, 2, 0],
+                 "rotation": {"euler_deg": [0, 0, 38]}}]})";
+  }
+  const auto doc = parseJson(runSkewlab("world --scene " + file.string() + " --json"));
+  CHECK(doc["scene"] == "mine");
+  CHECK(nodeNamed(doc, "K")["axis_angles_deg"]["xy"].get<double>() == doctest::Approx(126.044).epsilon(1e-5));
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("bad input: one line, a reason, exit 2 (usage) or 1 (bad file)") {
+  struct Case {
+    std::string args;
+    int exitCode;
+    std::string expected;
+  };
+  const auto dir = std::filesystem::temp_directory_path() / ("skewlab-cli-bad-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto broken = dir / "broken.json";
+  std::ofstream(broken) << "{\n  \"format\": \"skewlab-scene\",\n  \"nodes\": [\n}";
+  const std::vector<Case> cases{
+      {"world --bogus", 2, "unknown argument \"--bogus\""},
+      {"world --mode sideways", 2, "unknown mode \"sideways\" (expected chain|trs"},
+      {"world --mode", 2, "--mode needs a value"},
+      {"world --scene nowhere", 2, "unknown scene \"nowhere\""},
+      {"world --set Z.rotation.z=3", 2, "unknown node \"Z\""},
+      {"world --set B.rotation.w=3", 2, "unknown component \"w\""},
+      {"world --set B.spin=3", 2, "unknown field \"spin\""},
+      {"world --set B.rotation.z=abc", 2, "\"abc\" is not a number"},
+      {"world --set B.rotation.z=nan", 2, "is not a number"},
+      {"world --set B.rotation.z=1e999", 2, "out of range"},
+      {"world --set B.position=1,2", 2, "takes 3 values, got 2"},
+      {"world --set B.shape.width=0", 2, "a shape size must be > 0"},
+      {"world --set B.rotation.z", 2, "expected NODE.FIELD=VALUE"},
+      {"world --sweep B.rotation=0:90:5", 2, "name one component"},
+      {"world --sweep B.rotation.z=0:90", 2, "expected FROM:TO:STEPS"},
+      {"world --sweep B.rotation.z=0:90:0", 2, "out of range"},
+      {"frobnicate", 2, "unknown command \"frobnicate\""},
+      {"world --scene " + broken.string(), 1, broken.string() + ":4:1: invalid JSON"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.args);
+    const auto r = runSkewlab(c.args);
+    CHECK(r.exitCode == c.exitCode);
+    CHECK(r.out.empty());
+    CHECK_MESSAGE(r.err.find(c.expected) != std::string::npos, r.err);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("help texts list every flag") {
+  const auto top = runSkewlab("--help");
+  CHECK(top.exitCode == 0);
+  CHECK(top.out.find("world") != std::string::npos);
+  const auto world = runSkewlab("world --help");
+  CHECK(world.exitCode == 0);
+  for (const char* flag : {"--scene", "--mode", "--set", "--sweep", "--json"}) CHECK(world.out.find(flag) != std::string::npos);
+  for (const auto& p : policyCatalog()) CHECK(world.out.find(std::string(p.name)) != std::string::npos);
+}

@@ -1,0 +1,215 @@
+// Scene files: round trip, every kind of malformed file, and saves that cannot lose data.
+#include <doctest/doctest.h>
+
+#include "test_support.hpp"
+
+#include <skewlab/io/atomic_write.hpp>
+#include <skewlab/io/scene_file.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <csignal>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+using namespace skewlab;
+
+namespace {
+
+std::filesystem::path freshDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("skewlab-test-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::string readAll(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void checkSameScene(const Scene& a, const Scene& b) {
+  REQUIRE(a.hierarchy.size() == b.hierarchy.size());
+  CHECK(a.name == b.name);
+  for (NodeIndex i = 0; i < a.hierarchy.size(); ++i) {
+    const auto& x = a.hierarchy[i];
+    const auto& y = b.hierarchy[i];
+    CHECK(x.name == y.name);
+    CHECK(x.parent == y.parent);
+    CHECK(x.local.position == y.local.position);  // floats are written as their shortest round-trip decimal
+    CHECK(x.local.scale == y.local.scale);
+    CHECK(x.shape.width == y.shape.width);
+    CHECK(x.shape.height == y.shape.height);
+    CHECK(x.rotationForm == y.rotationForm);
+    // Euler-form rotations go through degrees rounded to 1e-4 deg (below float resolution of the
+    // quaternion, ~1e-5 rad = 6e-4 deg): the rotation matrices agree to 64 float eps.
+    CHECK(test::maxAbsDiff(glm::mat3_cast(x.local.rotation), glm::mat3_cast(y.local.rotation)) <=
+          64 * test::eps<float>());
+  }
+}
+
+std::string errorOf(const std::string& text) {
+  const SceneLoadResult r = parseScene(text, "scene.json");
+  CHECK_FALSE(r);
+  CHECK_FALSE(r.scene.has_value());
+  return r.error;
+}
+
+const char* kValid = R"({
+  "format": "skewlab-scene", "version": 1, "name": "t",
+  "nodes": [
+    {"name": "B", "parent": "A", "position": [2, 2, 0], "rotation": {"euler_deg": [0, 0, 38]}},
+    {"name": "A", "scale": [2, 1, 1], "shape": {"width": 1, "height": 0.5}},
+    {"name": "Q", "parent": null, "rotation": {"quaternion": {"w": 2, "x": 0, "y": 0, "z": 0}}}
+  ]
+})";
+
+}  // namespace
+
+TEST_CASE("every preset survives save and load") {
+  const auto dir = freshDir("roundtrip");
+  for (auto name : presetNames()) {
+    CAPTURE(name);
+    const Scene s = *makePreset(name);
+    const auto path = dir / (std::string(name) + ".json");
+    REQUIRE(saveSceneFile(s, path));
+    const SceneLoadResult back = loadSceneFile(path);
+    REQUIRE_MESSAGE(back, back.error);
+    checkSameScene(s, *back.scene);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("random scenes round-trip through text, quaternion and Euler forms alike") {
+  test::Random rng(99);
+  for (int trial = 0; trial < 50; ++trial) {
+    Scene s{"random", rng.hierarchy<float>(12, false)};
+    for (NodeIndex i = 0; i < s.hierarchy.size(); ++i) {
+      s.hierarchy[i].rotationForm = rng.chance(0.5) ? RotationForm::euler : RotationForm::quaternion;
+      s.hierarchy[i].shape = {float(rng.uniform(0.1, 3)), float(rng.uniform(0.1, 3))};
+    }
+    const SceneLoadResult back = parseScene(serializeScene(s), "mem");
+    REQUIRE_MESSAGE(back, back.error);
+    checkSameScene(s, *back.scene);
+  }
+}
+
+TEST_CASE("loading sorts parents before children and normalises quaternions") {
+  const SceneLoadResult r = parseScene(kValid, "scene.json");
+  REQUIRE_MESSAGE(r, r.error);
+  const Hierarchy& h = r.scene->hierarchy;
+  CHECK(h[0].name == "A");
+  CHECK(h[1].name == "B");
+  CHECK(h[1].parent == 0);
+  CHECK(h[1].rotationForm == RotationForm::euler);
+  CHECK(h[2].rotationForm == RotationForm::quaternion);
+  CHECK(h[2].local.rotation.w == doctest::Approx(1.0f));
+  CHECK(h[0].shape.height == 0.5f);
+}
+
+TEST_CASE("each kind of malformed scene gives one clear error with its position") {
+  struct Case {
+    std::string what;
+    std::string text;
+    std::string expected;  // a substring of the message, including line:column where it applies
+  };
+  const std::string head = R"({"format": "skewlab-scene", "version": 1, "nodes": [)";
+  const std::vector<Case> cases{
+      {"bad JSON", "{\n  \"format\": \"skewlab-scene\",\n  \"nodes\": [ }", "scene.json:3:"},
+      {"bad JSON names a syntax error", "{\"a\": tru}", "invalid JSON: syntax error"},
+      {"empty file", "", "scene.json:1:1: invalid JSON"},
+      {"not an object", "[1, 2]", "top level must be a JSON object"},
+      {"wrong format", R"({"format": "other", "version": 1, "nodes": []})", "scene.json:1:12: \"format\" must be"},
+      {"wrong version", R"({"format": "skewlab-scene", "version": 7, "nodes": [{"name": "A"}]})", "unsupported version 7"},
+      {"no nodes", R"({"format": "skewlab-scene", "version": 1, "nodes": []})", "non-empty array"},
+      {"unknown key", head + "\n{\"name\": \"A\", \"positon\": [0, 0, 0]}]}", "scene.json:2:15: unknown key \"positon\""},
+      {"unknown parent", head + "\n{\"name\": \"A\"},\n{\"name\": \"B\", \"parent\": \"Z\"}]}",
+       "scene.json:3:25: node \"B\" has unknown parent \"Z\""},
+      {"cycle", head + R"({"name": "A", "parent": "B"}, {"name": "B", "parent": "A"}]})", "parent cycle"},
+      {"self parent", head + R"({"name": "A", "parent": "A"}]})", "parent cycle through node \"A\""},
+      {"duplicate name", head + R"({"name": "A"}, {"name": "A"}]})", "duplicate node name \"A\""},
+      {"missing name", head + R"({"parent": null}]})", "needs a non-empty string \"name\""},
+      {"non-finite number", head + R"({"name": "A", "scale": [1e999, 1, 1]}]})", "scene.json:1:77: invalid JSON: number overflow parsing '1e999'"},
+      {"float overflow", head + R"({"name": "A", "position": [1e39, 1, 1]}]})", "is not a finite float"},
+      {"string for a number", head + R"({"name": "A", "position": [0, "1", 0]}]})", "nodes[0].position[1] must be a number"},
+      {"wrong length", head + R"({"name": "A", "scale": [1, 1]}]})", "must be an array of 3 numbers"},
+      {"zero-size shape", head + R"({"name": "A", "shape": {"width": 0, "height": 1}}]})", "shape width must be > 0"},
+      {"negative shape", head + R"({"name": "A", "shape": {"width": 1, "height": -2}}]})", "shape height must be > 0"},
+      {"zero quaternion", head + R"({"name": "A", "rotation": {"quaternion": {"w": 0, "x": 0, "y": 0, "z": 0}}}]})",
+       "zero length"},
+      {"two rotation forms", head + R"({"name": "A", "rotation": {"euler_deg": [0,0,0], "quaternion": {}}}]})",
+       "must be {\"euler_deg\""},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.what);
+    const std::string error = errorOf(c.text);
+    CHECK_MESSAGE(error.find(c.expected) != std::string::npos, error);
+    CHECK(error.find('\n') == std::string::npos);  // one line
+    CHECK(error.rfind("scene.json", 0) == 0);      // names the file
+  }
+}
+
+TEST_CASE("loading a missing file names it") {
+  const SceneLoadResult r = loadSceneFile("/nonexistent/dir/x.json");
+  CHECK_FALSE(r);
+  CHECK(r.error.find("/nonexistent/dir/x.json") != std::string::npos);
+}
+
+TEST_CASE("a failed save leaves the previous file intact and loadable") {
+  const auto dir = freshDir("failsave");
+  const auto path = dir / "scene.json";
+  const Scene abc = *makePreset("abc");
+  REQUIRE(saveSceneFile(abc, path));
+  const std::string before = readAll(path);
+
+  SUBCASE("directory not writable: the temp file cannot be created") {
+    if (::geteuid() == 0) {
+      // root ignores directory permissions; use a path whose parent is a regular file instead.
+      const SceneSaveResult r = saveSceneFile(*makePreset("deep"), path / "child.json");
+      CHECK_FALSE(r);
+    } else {
+      ::chmod(dir.c_str(), 0500);
+      const SceneSaveResult r = saveSceneFile(*makePreset("deep"), path);
+      ::chmod(dir.c_str(), 0700);
+      CHECK_FALSE(r);
+      CHECK(r.error.find(path.string()) != std::string::npos);
+    }
+  }
+  SUBCASE("the write fails part-way (file size limit, as on a full disk)") {
+    // A child process lowers RLIMIT_FSIZE below the scene's size, so write() fails with EFBIG
+    // after the first bytes: the same path as ENOSPC on a full disk.
+    const pid_t child = ::fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {
+      ::signal(SIGXFSZ, SIG_IGN);
+      const rlimit limit{64, 64};
+      ::setrlimit(RLIMIT_FSIZE, &limit);
+      const SceneSaveResult r = saveSceneFile(*makePreset("deep"), path);
+      ::_exit(r ? 0 : (r.error.find("write failed") != std::string::npos ? 42 : 1));
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 42);
+  }
+  SUBCASE("the target is a directory: rename fails after the temp file was written") {
+    const auto target = dir / "a-directory";
+    std::filesystem::create_directories(target / "inside");
+    const SceneSaveResult r = saveSceneFile(abc, target);
+    CHECK_FALSE(r);
+    CHECK(std::filesystem::is_directory(target));
+  }
+  CHECK(readAll(path) == before);
+  const SceneLoadResult again = loadSceneFile(path);
+  CHECK(again);
+  // No temp files are left behind.
+  int entries = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) entries += e.path().filename().string().find(".tmp-") != std::string::npos;
+  CHECK(entries == 0);
+  std::filesystem::remove_all(dir);
+}
