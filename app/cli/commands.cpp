@@ -1,6 +1,7 @@
 #include "cli/commands.hpp"
 
 #include "cli/args.hpp"
+#include "cli/decompose_command.hpp"
 #include "cli/world_command.hpp"
 
 #include <exception>
@@ -19,6 +20,7 @@ struct Subcommand {
 const std::vector<Subcommand>& subcommands() {
   static const std::vector<Subcommand> table{
       {"world", "world matrices, determinants and axis angles of a scene under a policy", runWorldCommand},
+      {"decompose", "M = T F R U K Uᵀ of one matrix, each factor labelled", runDecomposeCommand},
   };
   return table;
 }

@@ -1,5 +1,6 @@
 // The catalogue of inheritance policies: one row per policy.
 #include "chain.hpp"
+#include "decompose.hpp"
 #include "trs.hpp"
 
 #include <array>
@@ -23,10 +24,12 @@ template <template <class> class P> PolicyRow row(std::string_view summary) {
           [] { return std::unique_ptr<InheritancePolicy<double>>(new P<double>()); }};
 }
 
-const std::array<PolicyRow, 2>& rows() {
-  static const std::array<PolicyRow, 2> table{
+const std::array<PolicyRow, 4>& rows() {
+  static const std::array<PolicyRow, 4> table{
       row<MatrixChainPolicy>("M_world = M_parent * T R S; a non-uniform parent scale skews rotated children"),
       row<TrsChainPolicy>("accumulate position, rotation and scale separately; build T R S at the end"),
+      row<DecomposePolicy>("multiply, then rebuild T R diag(f k) when the parent scale is non-uniform"),
+      row<TemporalDecomposePolicy>("as decompose, but each node's stretch frame follows its previous frame"),
   };
   return table;
 }

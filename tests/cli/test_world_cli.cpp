@@ -162,3 +162,30 @@ TEST_CASE("help texts list every flag") {
   for (const char* flag : {"--scene", "--mode", "--set", "--sweep", "--json"}) CHECK(world.out.find(flag) != std::string::npos);
   for (const auto& p : policyCatalog()) CHECK(world.out.find(std::string(p.name)) != std::string::npos);
 }
+
+TEST_CASE("world --sweep: decompose swaps B's long side past 45 deg; decompose-temporal does not") {
+  // chain: X = diag(2,1,1) Rz(t) = Q S with Q = Rz(t), S = Rz(-t) diag(2,1,1) Rz(t). Identity snuggle
+  // picks U = Rz(-t), k = (2,1,1) while t < 45 and U = Rz(90 - t), k = (1,2,1) past it, so the shear-free
+  // rebuild R diag(k) has axis lengths (2,1) and then (1,2). The temporal policy keeps following its
+  // previous U and stays at (2,1) like trs. Step i is i degrees.
+  const auto decompose = parseJson(runSkewlab("world --scene abc --mode decompose --sweep B.rotation.z=0:90:91 --json"));
+  const auto temporal = parseJson(runSkewlab("world --scene abc --mode decompose-temporal --sweep B.rotation.z=0:90:91 --json"));
+  const auto trs = parseJson(runSkewlab("world --scene abc --mode trs --sweep B.rotation.z=0:90:91 --json"));
+  for (int i = 0; i <= 90; ++i) {
+    CAPTURE(i);
+    const auto& d = nodeNamed(decompose["steps"][i], "B");
+    const auto& t = nodeNamed(temporal["steps"][i], "B");
+    const auto& r = nodeNamed(trs["steps"][i], "B");
+    CHECK(t["axis_angles_deg"]["xy"].get<double>() == doctest::Approx(90.0).epsilon(1e-5));
+    CHECK(d["axis_angles_deg"]["xy"].get<double>() == doctest::Approx(90.0).epsilon(1e-5));
+    // temporal == trs at every step (float noise only: 1e-5 relative)
+    for (int row = 0; row < 3; ++row)
+      for (int col = 0; col < 4; ++col)
+        CHECK(t["world"][row][col].get<double>() == doctest::Approx(r["world"][row][col].get<double>()).epsilon(1e-5).scale(1));
+    if (i == 45) continue;  // an exact tie between two candidates; either is correct
+    const double longSide = i < 45 ? 2.0 : 1.0;
+    CHECK(d["axis_lengths"][0].get<double>() == doctest::Approx(longSide).epsilon(1e-5));
+    CHECK(d["axis_lengths"][1].get<double>() == doctest::Approx(3.0 - longSide).epsilon(1e-5));
+    CHECK(d["world"][0][3].get<double>() == doctest::Approx(4.0));
+  }
+}

@@ -1,0 +1,53 @@
+#pragma once
+// snuggle: picks, among the 24 rotational variants of an eigen-decomposition (U, k), the one whose
+// U is closest to a reference rotation (Shoemake, Graphics Gems IV "Polar matrix decomposition").
+// It does NOT compute eigenvectors (spectral.hpp) and does NOT look at S itself.
+#include "../conventions.hpp"
+
+#include <array>
+
+namespace skewlab {
+
+/// Number of proper signed permutation matrices in 3D: 6 axis orders x 4 sign patterns.
+inline constexpr int kSnuggleCandidateCount = 24;
+
+/// Candidate C_i, i in [0, 24): column j is sign_j * e_{perm[j]}, det C_i = +1.
+/// i / 4 selects the axis order, in the source text's order (x,y,z), (x,z,y), (y,x,z), (y,z,x),
+/// (z,x,y), (z,y,x); i % 4 the sign pattern (+++, --+, -+-, +--) for even orders, and the negated
+/// patterns (---, ++-, +-+, -++) for odd orders so that det stays +1. C_0 = I.
+/// Precondition: 0 <= index < 24 (otherwise the identity is returned). See also snuggle.
+template <class Scalar> Mat3<Scalar> snuggleCandidate(int index);
+
+/// The axis order of candidate `index`: candidate U' = U C has column j = +-U[perm[j]] and
+/// eigenvalues k'[j] = k[perm[j]]. Out-of-range index gives {0, 1, 2}.
+std::array<int, 3> snuggleCandidatePermutation(int index);
+
+/// The chosen variant and every candidate's distance from the reference.
+template <class Scalar> struct SnuggleResult {
+  Mat3<Scalar> U;                                  // U C_index
+  Vec3<Scalar> k;                                  // k permuted like U's columns
+  int index;                                       // 0..23, the chosen candidate
+  std::array<Scalar, kSnuggleCandidateCount> candidateAnglesRad;  // angle(reference^T U C_i), in [0, pi]
+};
+
+/// Chooses the eigen-decomposition variant whose U is closest to `reference`.
+///   U_i = U C_i,  k_i = P_i^T k,  U_i diag(k_i) U_i^T = U diag(k) U^T for every i;
+///   angle_i = rotation angle of D_i = reference^T U_i (the relative rotation taking reference to U_i,
+///   expressed in reference's frame; same angle as U_i reference^T), computed as
+///   atan2(|vee(D - D^T)| / 2, (trace D - 1) / 2), accurate near 0 and pi unlike acos;
+///   index = argmin angle_i, ties within 16 eps rad going to the lowest index (so repeated
+///   eigenvalues give the same, stable choice every call).
+/// reference = identity is Shoemake's snuggle; reference = the previous frame's U is the
+/// frame-to-frame (temporal) variant.
+/// Preconditions: U and reference are rotations (det +1). Degenerate input: NaN angles never win,
+/// so NaN input gives index 0.
+/// See also spectralDecompose, affineDecompose, snuggleCandidate.
+template <class Scalar>
+SnuggleResult<Scalar> snuggle(const Mat3<Scalar>& u, const Vec3<Scalar>& k,
+                              const Mat3<Scalar>& reference = Mat3<Scalar>(Scalar(1)));
+
+/// Rotation angle in [0, pi] of a rotation matrix, atan2(|vee(D - D^T)| / 2, (trace D - 1) / 2).
+/// Precondition: D orthogonal with det +1 (for others the value is only a similarity measure).
+template <class Scalar> Scalar rotationAngle(const Mat3<Scalar>& d);
+
+}  // namespace skewlab

@@ -1,0 +1,197 @@
+// The decompose / decompose-temporal inheritance policies: registry rows, the non-uniform-scale
+// test, state handling, and the source text's A/B scene swept through theta = 0..90 degrees.
+#include "test_decompose_helpers.hpp"
+
+#include "hierarchy.hpp"
+#include "policies/chain.hpp"
+#include "policies/decompose.hpp"
+#include "policies/trs.hpp"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <string>
+
+using namespace skewlab;
+using namespace skewlab::test;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Scene A (scale (2,1,1)) with child B (position (2,2,0), rotation theta about z).
+template <class Scalar> HierarchyT<Scalar> abcScene() {
+  HierarchyT<Scalar> h;
+  TransformT<Scalar> a;
+  a.scale = Vec3<Scalar>(Scalar(2), Scalar(1), Scalar(1));
+  h.add("A", "", a);
+  TransformT<Scalar> b;
+  b.position = Vec3<Scalar>(Scalar(2), Scalar(2), Scalar(0));
+  h.add("B", "A", b);
+  return h;
+}
+
+template <class Scalar> void setTheta(HierarchyT<Scalar>& h, double thetaRad) {
+  h[1].local.rotation = Quat<Scalar>(glm::angleAxis(thetaRad, Vec3<double>(0, 0, 1)));
+}
+
+template <class Scalar> Mat4<double> expectedWorld(const Mat3<double>& linear) {
+  Mat4<double> m(linear);
+  m[3] = Vec4<double>(4, 2, 0, 1);  // A maps B's position (2,2,0) to (4,2,0) under every policy
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("decompose policies are registered") {
+  for (std::string_view name : {DecomposePolicy<float>::kName, TemporalDecomposePolicy<float>::kName}) {
+    auto f = makePolicy<float>(name);
+    auto d = makePolicy<double>(name);
+    REQUIRE(f);
+    REQUIRE(d);
+    CHECK(f->name() == name);
+    CHECK(d->name() == name);
+    const auto catalog = policyCatalog();
+    CHECK(std::any_of(catalog.begin(), catalog.end(), [&](const PolicyInfo& p) { return p.name == name; }));
+  }
+  CHECK(std::string(DecomposePolicy<double>::kName) == "decompose");
+  CHECK(std::string(TemporalDecomposePolicy<double>::kName) == "decompose-temporal");
+}
+
+TEST_CASE_TEMPLATE("hasNonUniformScale", Scalar, float, double) {
+  RandomMatrices rnd(41);
+  const Mat3<double> r = rnd.rotation();
+  auto world = [](const Mat3<double>& l) { return Mat4<Scalar>(Mat4<double>(l)); };
+  CHECK_FALSE(hasNonUniformScale(world(r)));
+  CHECK_FALSE(hasNonUniformScale(world(r * 3.0)));
+  CHECK_FALSE(hasNonUniformScale(world(r * diag3(-2, 2, 2))));  // a uniformly scaled mirror
+  CHECK_FALSE(hasNonUniformScale(world(r * 1e30)));
+  CHECK_FALSE(hasNonUniformScale(world(Mat3<double>(0.0))));
+  CHECK(hasNonUniformScale(world(diag3(2, 1, 1))));
+  CHECK(hasNonUniformScale(world(r * diag3(1, 1, 1 + 1e-4))));
+  Mat3<double> sheared(1.0);
+  sheared[1][0] = 0.1;
+  CHECK(hasNonUniformScale(world(sheared)));
+  Mat4<Scalar> bad(Scalar(1));
+  bad[0][0] = std::numeric_limits<Scalar>::quiet_NaN();
+  CHECK(hasNonUniformScale(bad));
+}
+
+TEST_CASE_TEMPLATE("decompose policies: uniform parents are left alone, shear is removed", Scalar, float, double) {
+  const double eps = double(kEps<Scalar>);
+  HierarchyT<Scalar> h;
+  TransformT<Scalar> root;
+  root.scale = Vec3<Scalar>(Scalar(3));
+  root.rotation = quatFromEulerXYZ(Vec3<Scalar>(Scalar(0.1), Scalar(0.2), Scalar(0.3)));
+  h.add("root", "", root);
+  TransformT<Scalar> child;
+  child.scale = Vec3<Scalar>(Scalar(1), Scalar(2), Scalar(1));
+  child.rotation = quatFromEulerXYZ(Vec3<Scalar>(Scalar(0), Scalar(0), Scalar(0.5)));
+  child.position = Vec3<Scalar>(Scalar(1), Scalar(0), Scalar(0));
+  h.add("child", "root", child);
+  TransformT<Scalar> grandchild;
+  grandchild.rotation = quatFromEulerXYZ(Vec3<Scalar>(Scalar(0.7), Scalar(0), Scalar(0.4)));
+  h.add("grandchild", "child", grandchild);
+  const auto chain = MatrixChainPolicy<Scalar>().evaluate(h).world;
+  for (std::string_view name : {"decompose", "decompose-temporal"}) {
+    const auto w = makePolicy<Scalar>(name)->evaluate(h).world;
+    // root and child: parents are uniform (or absent), so the chain product is kept bit for bit.
+    CHECK(w[0] == chain[0]);
+    CHECK(w[1] == chain[1]);
+    // grandchild: parent "child" is non-uniform; the chain would shear it, the policy must not.
+    const Mat3<double> l(w[2]);
+    CHECK(std::abs(glm::dot(l[0], l[1])) <= 64 * eps * 9);
+    CHECK(std::abs(glm::dot(l[0], l[2])) <= 64 * eps * 9);
+    CHECK(std::abs(glm::dot(l[1], l[2])) <= 64 * eps * 9);
+    const Mat3<double> c(chain[2]);
+    CHECK(std::abs(glm::dot(c[0], c[1])) + std::abs(glm::dot(c[0], c[2])) + std::abs(glm::dot(c[1], c[2])) > 0.1);
+    CHECK(Vec3<double>(w[2][3]) == Vec3<double>(chain[2][3]));  // translation is read off exactly
+  }
+}
+
+TEST_CASE_TEMPLATE("abc sweep: B's world under trs, decompose and decompose-temporal, theta = 0..90 deg", Scalar,
+                   float, double) {
+  // Analysis (checked below). Chain: X = diag(2,1,1) Rz(t). Its polar factors are Q = Rz(t) and
+  // S = Rz(-t) diag(2,1,1) Rz(t) (check: Q S = X, S symmetric PD), so R = Rz(t) for every t and the
+  // stretch 2 lies along U e_x = Rz(-t) e_x. Identity-referenced snuggle picks between U = Rz(-t)
+  // with k = (2,1,1) (angle t) and U = Rz(90 - t) with k = (1,2,1) (angle 90 - t): the former below
+  // 45 deg, the latter above; at exactly 45 it is a tie decided by Jacobi's rounding. Rebuilt
+  // T R diag(k): below 45 deg Rz(t) diag(2,1,1) = TRS exactly; above, Rz(t) diag(1,2,1): B's x axis
+  // has length 1 and y axis length 2, i.e. B's long side jumps by 90 degrees at t = 45; at t = 90
+  // that equals the chain product (which has no shear there). Temporal snuggle keeps k = (2,1,1)
+  // from t = 0 on, so it equals TRS for the whole sweep.
+  const double eps = double(kEps<Scalar>);
+  const double tol = 64 * eps * 3;  // matrices of norm ~3 built by a few products; 64 eps
+  HierarchyT<Scalar> h = abcScene<Scalar>();
+  TrsChainPolicy<Scalar> trs;
+  MatrixChainPolicy<Scalar> chain;
+  DecomposePolicy<Scalar> decompose;
+  TemporalDecomposePolicy<Scalar> temporal;
+  Mat4<double> previousDecompose(1.0), previousTemporal(1.0);
+  int decomposeJumps = 0, temporalJumps = 0;
+  const double step = kPi / 180;
+  for (int deg = 0; deg <= 90; ++deg) {
+    const double theta = deg * step;
+    setTheta(h, theta);
+    const Mat4<double> wTrs(trs.evaluate(h).world[1]);
+    const Mat4<double> wChain(chain.evaluate(h).world[1]);
+    const Mat4<double> wDec(decompose.evaluate(h).world[1]);
+    const Mat4<double> wTmp(temporal.evaluate(h).world[1]);
+    CAPTURE(deg);
+    const Mat4<double> trsExpected = expectedWorld<Scalar>(rotZ(theta) * diag3(2, 1, 1));
+    const Mat4<double> swapped = expectedWorld<Scalar>(rotZ(theta) * diag3(1, 2, 1));
+    CHECK(frob(wTrs - trsExpected) <= tol);
+    CHECK(frob(wTmp - trsExpected) <= tol);  // temporal == TRS throughout
+    if (deg < 45) CHECK(frob(wDec - trsExpected) <= tol);
+    if (deg > 45) CHECK(frob(wDec - swapped) <= tol);
+    if (deg == 45) CHECK(std::min(frob(wDec - trsExpected), frob(wDec - swapped)) <= tol);
+    // Chain vs TRS: equal only at theta = 0 (elsewhere the chain's basis is sheared or, at 90,
+    // stretched along the other axis).
+    if (deg == 0) CHECK(frob(wChain - wTrs) <= tol);
+    if (deg > 0) CHECK(frob(wChain - wTrs) > 0.01);
+    if (deg == 90) CHECK(frob(wDec - wChain) <= tol);
+    // Continuity: d/dt of Rz(t) diag(2,1,1) has Frobenius norm sqrt(5); a 1-degree step moves the
+    // matrix by <= sqrt(5) * step; anything above 0.1 is a jump.
+    if (deg > 0) {
+      if (frob(wDec - previousDecompose) > 0.1) ++decomposeJumps;
+      if (frob(wTmp - previousTemporal) > 0.1) ++temporalJumps;
+      CHECK(frob(wTmp - previousTemporal) <= std::sqrt(5.0) * step + tol);
+    }
+    previousDecompose = wDec;
+    previousTemporal = wTmp;
+    if (deg % 15 == 0 || deg == 45) {
+      const Mat3<double> l(wDec);
+      const std::string line = std::string(sizeof(Scalar) == 4 ? "float" : "double") + " theta " +
+                               std::to_string(deg) + ": decompose |x| " + std::to_string(glm::length(l[0])) +
+                               " |y| " + std::to_string(glm::length(l[1])) + " x-axis angle " +
+                               std::to_string(std::atan2(l[0][1], l[0][0]) / step) + " deg; |trs - decompose| " +
+                               std::to_string(frob(wTrs - wDec));
+      MESSAGE(line);
+    }
+  }
+  CHECK(decomposeJumps == 1);  // the swap at 45 degrees
+  CHECK(temporalJumps == 0);
+}
+
+TEST_CASE("decompose-temporal: reset and a resized hierarchy forget the history") {
+  HierarchyT<double> h = abcScene<double>();
+  TemporalDecomposePolicy<double> temporal;
+  DecomposePolicy<double> plain;
+  for (int deg = 0; deg <= 60; deg += 5) {  // walk to 60 degrees: temporal keeps k = (2,1,1)
+    setTheta(h, deg * kPi / 180);
+    temporal.evaluate(h);
+  }
+  const Mat4<double> followed = temporal.evaluate(h).world[1];
+  const Mat4<double> fresh = plain.evaluate(h).world[1];
+  CHECK(frob(followed - fresh) > 1.0);  // with history: TRS-like; without: swapped
+  temporal.reset();
+  CHECK(frob(temporal.evaluate(h).world[1] - fresh) <= 1e-12);
+  // History again, then a different-sized hierarchy: the state must be dropped, not misapplied.
+  for (int deg = 0; deg <= 60; deg += 5) {
+    setTheta(h, deg * kPi / 180);
+    temporal.evaluate(h);
+  }
+  HierarchyT<double> bigger = h;
+  bigger.add("C", "", TransformT<double>{});
+  CHECK(frob(temporal.evaluate(bigger).world[1] - fresh) <= 1e-12);
+}

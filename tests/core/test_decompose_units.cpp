@@ -1,0 +1,274 @@
+// Unit tests of the decomposition building blocks: names, translation and rotation factors, QR,
+// spectral methods, snuggle candidates and tie-breaking, polar iteration behaviour.
+#include "test_decompose_helpers.hpp"
+
+#include "decompose/affine.hpp"
+#include "decompose/qr.hpp"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <set>
+#include <string>
+
+using namespace skewlab;
+using namespace skewlab::test;
+
+// Note: statuses are compared inside (( )) so doctest does not try to stringify them (its unqualified
+// toString() would find skewlab::toString(DecomposeStatus) by ADL and fail to concatenate it).
+
+TEST_CASE("decompose names: status, polar and spectral methods round-trip") {
+  CHECK(toString(DecomposeStatus::ok) == "ok");
+  CHECK(toString(DecomposeStatus::singular) == "singular");
+  CHECK(toString(DecomposeStatus::not_finite) == "not_finite");
+  CHECK(toString(DecomposeStatus::not_converged) == "not_converged");
+  for (PolarMethod m : {PolarMethod::newton, PolarMethod::scaled}) CHECK((parsePolarMethod(toString(m)) == m));
+  for (SpectralMethod m : {SpectralMethod::jacobi, SpectralMethod::qr})
+    CHECK((parseSpectralMethod(toString(m)) == m));
+  CHECK_FALSE(parsePolarMethod("Newton").has_value());
+  CHECK_FALSE(parseSpectralMethod("").has_value());
+  CHECK((PolarOptions{}.method == PolarMethod::scaled));
+  CHECK((SpectralOptions{}.method == SpectralMethod::jacobi));
+}
+
+TEST_CASE_TEMPLATE("factorTranslation: M = T X exactly", Scalar, float, double) {
+  RandomMatrices rnd(11);
+  Mat4<Scalar> m(Mat3<Scalar>(rnd.rotation() * diag3(2, 3, 4)));
+  m[3] = Vec4<Scalar>(Scalar(1), Scalar(-2), Scalar(3), Scalar(1));
+  const TranslationFactors<Scalar> f = factorTranslation(m);
+  CHECK(f.t == Vec3<Scalar>(Scalar(1), Scalar(-2), Scalar(3)));
+  CHECK(f.T * Mat4<Scalar>(f.X) == m);  // products with 0/1 entries are exact
+  CHECK(f.T[3][3] == Scalar(1));
+}
+
+TEST_CASE_TEMPLATE("factorRotation: f from det Q itself", Scalar, float, double) {
+  const Mat3<Scalar> mirror(diag3(-1, 1, 1));
+  const RotationFactors<Scalar> a = factorRotation(mirror);
+  CHECK(a.f == Scalar(-1));
+  CHECK(a.R == Mat3<Scalar>(diag3(1, -1, -1)));
+  const RotationFactors<Scalar> b = factorRotation(Mat3<Scalar>(rotZ(0.3)));
+  CHECK(b.f == Scalar(1));
+  // A rank-deficient X has det 0; the classic code would take f from that (always +1). Here f must
+  // match the Q actually returned, so that R = f Q is a rotation whatever the completion chose.
+  const Mat3<Scalar> singular(diag3(-2, 3, 0));
+  const PolarResult<Scalar> p = polarDecompose(singular);
+  const RotationFactors<Scalar> c = factorRotation(p.Q);
+  CHECK(glm::determinant(c.R) > Scalar(0.5));
+}
+
+TEST_CASE_TEMPLATE("qrDecompose: A = Q R, Q proper orthonormal, R upper triangular", Scalar, float, double) {
+  const double eps = double(kEps<Scalar>);
+  RandomMatrices rnd(12);
+  auto check = [&](const Mat3<double>& ad) {
+    const Mat3<Scalar> a(ad);
+    const QrResult<Scalar> qr = qrDecompose(a);
+    const Mat3<double> q(qr.Q), r(qr.R);
+    const double scale = std::max(frob(Mat3<double>(a)), 1e-300);
+    // Gram-Schmidt with re-orthogonalisation: orthogonal to a few eps per entry (32 eps in F-norm);
+    // A - Q R is one 3-term product per entry (16 eps relative).
+    CHECK(frob(glm::transpose(q) * q - Mat3<double>(1.0)) <= 32 * eps);
+    CHECK(std::abs(glm::determinant(q) - 1.0) <= 48 * eps);
+    CHECK(frob(Mat3<double>(a) - q * r) <= 16 * eps * scale);
+    CHECK(r[0][1] == 0.0);
+    CHECK(r[0][2] == 0.0);
+    CHECK(r[1][2] == 0.0);
+  };
+  for (int i = 0; i < 200; ++i) check(rnd.rotation() * diag3(rnd.logScale(), rnd.logScale(), rnd.logScale()) * rnd.shear());
+  Mat3<double> dependent(1.0);
+  dependent[0] = Vec3<double>(1, 2, 3);
+  dependent[1] = dependent[0] * 2.0;  // a1 = 2 a0: the cross-product fallback supplies q1
+  dependent[2] = Vec3<double>(0, 1, 0);
+  check(dependent);
+  Mat3<double> zeroColumn = rnd.rotation();
+  zeroColumn[0] = Vec3<double>(0.0);
+  check(zeroColumn);
+  check(Mat3<double>(0.0));
+  check(diag3(-1, 2, 3));  // det < 0: r22 takes the sign
+}
+
+TEST_CASE_TEMPLATE("spectralDecompose: known eigenvalues, both methods, degenerate input", Scalar, float, double) {
+  const double eps = double(kEps<Scalar>);
+  RandomMatrices rnd(13);
+  const Mat3<double> v = rnd.rotation();
+  const Mat3<Scalar> s(v * diag3(3, 1, 2) * glm::transpose(v));
+  for (SpectralMethod method : {SpectralMethod::jacobi, SpectralMethod::qr}) {
+    SpectralOptions options;
+    options.method = method;
+    const SpectralResult<Scalar> r = spectralDecompose(s, options);
+    CHECK(r.converged);
+    CHECK(std::abs(glm::determinant(Mat3<double>(r.U)) - 1.0) <= 48 * eps);
+    std::multiset<double> ks{double(r.k.x), double(r.k.y), double(r.k.z)};
+    const double expected[3] = {1, 2, 3};
+    int i = 0;
+    // Backward-stable methods: eigenvalues within a few eps ||S||_F (||S||_F = sqrt 14); 16 eps.
+    for (double k : ks) CHECK(std::abs(k - expected[i++]) <= 16 * eps * std::sqrt(14.0));
+    const Mat3<double> rebuilt = Mat3<double>(r.U) * diag3(r.k.x, r.k.y, r.k.z) * glm::transpose(Mat3<double>(r.U));
+    CHECK(frob(rebuilt - Mat3<double>(s)) <= 32 * eps * std::sqrt(14.0));
+  }
+  // Already diagonal: Jacobi does no sweep and returns U = I exactly.
+  const SpectralResult<Scalar> d = spectralDecompose(Mat3<Scalar>(diag3(2, 3, 4)));
+  CHECK(d.iterations == 0);
+  CHECK(d.U == Mat3<Scalar>(Scalar(1)));
+  // Non-finite: flagged, finite placeholders.
+  Mat3<Scalar> bad(Scalar(1));
+  bad[1][0] = bad[0][1] = std::numeric_limits<Scalar>::quiet_NaN();
+  const SpectralResult<Scalar> n = spectralDecompose(bad);
+  CHECK_FALSE(n.converged);
+  CHECK(finite(n.U));
+  CHECK(finite(n.k));
+}
+
+TEST_CASE("spectralDecompose: Jacobi sweeps vs QR steps (measured), unshifted QR is slow") {
+  // Eigenvalues 2, 3, 4 in a random frame. Unshifted QR's subdiagonal decays like (3/4)^n and
+  // (2/3)^n: after 20 steps (3/4)^20 ~ 3e-3, far above the 4 eps ||S|| test, so it cannot converge.
+  RandomMatrices rnd(14);
+  const Mat3<double> v = rnd.rotation();
+  const Mat3<double> s = v * diag3(2, 3, 4) * glm::transpose(v);
+  const SpectralResult<double> jac = spectralDecompose(s);
+  SpectralOptions shifted;
+  shifted.method = SpectralMethod::qr;
+  const SpectralResult<double> qr = spectralDecompose(s, shifted);
+  SpectralOptions unshifted = shifted;
+  unshifted.qrShift = false;
+  const SpectralResult<double> text = spectralDecompose(s, unshifted);
+  CHECK(jac.converged);
+  CHECK(jac.iterations <= 6);  // Jacobi is quadratically convergent: 3x3 needs a handful of sweeps
+  CHECK(qr.converged);
+  CHECK(qr.iterations < 20);
+  CHECK_FALSE(text.converged);
+  CHECK(text.iterations == 20);
+  const std::string line = std::string("eigenvalues (2,3,4), double: Jacobi ") + std::to_string(jac.iterations) + " sweeps, Wilkinson-shifted QR " +
+          std::to_string(qr.iterations) + " steps, unshifted QR not converged after " + std::to_string(text.iterations);
+  MESSAGE(line);
+}
+
+TEST_CASE("snuggleCandidate: 24 distinct proper signed permutations, C_0 = I") {
+  std::set<std::string> seen;
+  for (int i = 0; i < kSnuggleCandidateCount; ++i) {
+    const Mat3<double> c = snuggleCandidate<double>(i);
+    CHECK(glm::determinant(c) == 1.0);
+    CHECK(glm::transpose(c) * c == Mat3<double>(1.0));
+    const auto perm = snuggleCandidatePermutation(i);
+    std::string key;
+    for (int j = 0; j < 3; ++j) {
+      CHECK(std::abs(c[j][perm[j]]) == 1.0);  // column j is +-e_perm[j]
+      for (int r = 0; r < 3; ++r) key += std::to_string(int(c[j][r])) + ",";
+    }
+    seen.insert(key);
+    // Every variant describes the same stretch: (U C) diag(P^T k) (U C)^T = U diag(k) U^T.
+    const Mat3<double> u = rotZ(0.4) * rotX(1.1);
+    const Vec3<double> k(2, 3, 5);
+    const Vec3<double> kp(k[perm[0]], k[perm[1]], k[perm[2]]);
+    const Mat3<double> a = u * diag3(k.x, k.y, k.z) * glm::transpose(u);
+    const Mat3<double> b = (u * c) * diag3(kp.x, kp.y, kp.z) * glm::transpose(u * c);
+    CHECK(frob(a - b) <= 64 * kEps<double>);
+  }
+  CHECK(seen.size() == 24);
+  CHECK(snuggleCandidate<float>(0) == Mat3<float>(1.0f));
+}
+
+TEST_CASE_TEMPLATE("snuggle: closest candidate, deterministic ties, reference frames", Scalar, float, double) {
+  // U = Rz(-45 deg): Rz(-45) itself (index 0) and Rz(+45) (order y,x,z) are both 45 deg from I:
+  // a tie, which must go to the lowest index, every time.
+  const Mat3<Scalar> u(rotZ(-0.7853981633974483));
+  const Vec3<Scalar> k(Scalar(2), Scalar(1), Scalar(1));
+  const SnuggleResult<Scalar> a = snuggle(u, k);
+  const SnuggleResult<Scalar> b = snuggle(u, k);
+  CHECK(a.index == 0);
+  CHECK(b.index == a.index);
+  CHECK(a.k == k);
+  // Slightly past 45 degrees the other in-plane candidate is strictly closer and wins, with k swapped.
+  const SnuggleResult<Scalar> c = snuggle(Mat3<Scalar>(rotZ(-0.80)), k);
+  CHECK(c.index != 0);
+  CHECK(c.k == Vec3<Scalar>(Scalar(1), Scalar(2), Scalar(1)));
+  CHECK(double(c.candidateAnglesRad[c.index]) == doctest::Approx(0.7853981633974483 * 2 - 0.80).epsilon(1e-5));
+  // A reference rotation: the chosen U is the candidate nearest to it, here U C_i itself.
+  for (int i = 0; i < kSnuggleCandidateCount; ++i) {
+    const Mat3<Scalar> base(rotZ(0.2) * rotX(0.3));
+    const Mat3<Scalar> reference = base * snuggleCandidate<Scalar>(i);
+    const SnuggleResult<Scalar> r = snuggle(base, k, reference);
+    CHECK(r.index == i);
+    CHECK(double(r.candidateAnglesRad[i]) <= 64 * double(kEps<Scalar>));
+  }
+}
+
+TEST_CASE_TEMPLATE("polarDecompose: iteration counts plain vs scaled (measured) and iterates", Scalar, float, double) {
+  // Representative: rotation x scales (5, 0.5, 2) x shear. Near-singular: one scale 1e-6.
+  const Mat3<double> base = rotZ(0.5) * rotX(0.35);
+  Mat3<double> shear(1.0);
+  shear[1][0] = 0.3;
+  shear[2][1] = -0.2;
+  const Mat3<Scalar> x(base * diag3(5, 0.5, 2) * shear);
+  const Mat3<Scalar> xs(base * diag3(5, 1e-6, 2) * shear);
+  PolarOptions plain;
+  plain.method = PolarMethod::newton;
+  plain.keepIterates = true;
+  const PolarResult<Scalar> p = polarDecompose(x, plain);
+  const PolarResult<Scalar> s = polarDecompose(x);
+  const PolarResult<Scalar> pSing = polarDecompose(xs, plain);
+  const PolarResult<Scalar> sSing = polarDecompose(xs);
+  CHECK(p.converged);
+  CHECK(s.converged);
+  CHECK(s.iterations <= p.iterations);
+  // Kenney & Laub / Higham: Frobenius-scaled Newton needs <= ~9 steps for kappa up to 1/eps.
+  CHECK(s.iterations <= 9);
+  // Plain Newton on s = 1e-6: s -> (s + 1/s)/2 ~ 5e5, then it only halves: >= log2(5e5) ~ 19 steps
+  // before the quadratic phase, so the text's cap of 20 is not enough.
+  if (sizeof(Scalar) == 8) {
+    CHECK_FALSE(pSing.converged);
+    CHECK((pSing.status == DecomposeStatus::not_converged));
+    CHECK(finite(pSing.Q));
+    CHECK((sSing.status == DecomposeStatus::ok));
+    CHECK(sSing.iterations <= 9);
+  } else {
+    // In float, 1e-6 against 5 is below the rank threshold (rcond <= 8 eps_float ~ 1e-6): both
+    // methods take the rank-deficient path.
+    CHECK((pSing.status == DecomposeStatus::singular));
+    CHECK((sSing.status == DecomposeStatus::singular));
+  }
+  // keepIterates: Q_0 = X .. Q_n = Q, with a step norm per step, shrinking quadratically at the end.
+  REQUIRE(p.iterates.size() == std::size_t(p.iterations) + 1);
+  REQUIRE(p.stepNorms.size() == std::size_t(p.iterations));
+  CHECK(p.iterates.front() == x);
+  CHECK(p.iterates.back() == p.Q);
+  CHECK(p.stepNorms.back() <= p.stepNorms[p.stepNorms.size() - 2]);
+  CHECK(s.iterates.empty());
+  const std::string line = std::string(sizeof(Scalar) == 4 ? "float" : "double") + " polar iterations: plain " +
+          std::to_string(p.iterations) + ", scaled " + std::to_string(s.iterations) + "; near-singular plain " +
+          (pSing.converged ? std::to_string(pSing.iterations) : std::string(">20 (not converged)")) + ", scaled " +
+          std::to_string(sSing.iterations) + " (" + std::string(toString(sSing.status)) + ")";
+  MESSAGE(line);
+}
+
+TEST_CASE_TEMPLATE("polarDecompose: degenerate input", Scalar, float, double) {
+  const double eps = double(kEps<Scalar>);
+  // Rank 2 and rank 1: singular, finite, Q orthogonal and proper, S symmetric PSD, Q S = X.
+  RandomMatrices rnd(15);
+  Mat3<double> rank1(0.0);
+  rank1[0] = Vec3<double>(1, 2, 2) * 3.0;
+  rank1[2] = Vec3<double>(1, 2, 2) * -1.0;
+  for (const Mat3<double>& xd : {rnd.rotation() * diag3(2, 3, 0) * rnd.rotation(), rank1, diag3(-2, 0, 0)}) {
+    const Mat3<Scalar> x(xd);
+    const PolarResult<Scalar> p = polarDecompose(x);
+    CHECK((p.status == DecomposeStatus::singular));
+    CHECK(finite(p.Q));
+    CHECK(finite(p.S));
+    const Mat3<double> q(p.Q), s(p.S);
+    CHECK(frob(glm::transpose(q) * q - Mat3<double>(1.0)) <= 32 * eps);
+    CHECK(glm::determinant(q) == doctest::Approx(1.0).epsilon(48 * eps));
+    CHECK(p.S == glm::transpose(p.S));
+    CHECK(frob(q * s - Mat3<double>(x)) <= 64 * eps * frob(Mat3<double>(x)));
+    const SpectralResult<double> e = spectralDecompose(s);
+    CHECK(std::min({e.k.x, e.k.y, e.k.z}) >= -16 * eps * frob(Mat3<double>(x)));
+  }
+  const PolarResult<Scalar> zero = polarDecompose(Mat3<Scalar>(Scalar(0)));
+  CHECK((zero.status == DecomposeStatus::singular));
+  CHECK(zero.Q == Mat3<Scalar>(Scalar(1)));
+  CHECK(zero.S == Mat3<Scalar>(Scalar(0)));
+  Mat3<Scalar> inf(Scalar(1));
+  inf[2][1] = std::numeric_limits<Scalar>::infinity();
+  const PolarResult<Scalar> bad = polarDecompose(inf);
+  CHECK((bad.status == DecomposeStatus::not_finite));
+  CHECK(bad.Q == Mat3<Scalar>(Scalar(1)));
+  CHECK(bad.S == Mat3<Scalar>(Scalar(1)));
+}
