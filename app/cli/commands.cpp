@@ -3,6 +3,10 @@
 #include "cli/args.hpp"
 #include "cli/decompose_command.hpp"
 #include "cli/world_command.hpp"
+#include "headless/render_command.hpp"
+#ifdef SKEWLAB_HAVE_GUI
+#include "gui/app_command.hpp"
+#endif
 
 #include <exception>
 #include <functional>
@@ -21,6 +25,12 @@ const std::vector<Subcommand>& subcommands() {
   static const std::vector<Subcommand> table{
       {"world", "world matrices, determinants and axis angles of a scene under a policy", runWorldCommand},
       {"decompose", "M = T F R U K Uᵀ of one matrix, each factor labelled", runDecomposeCommand},
+      {"render", "lesson frames to PNG without a display (OSMesa): scenes, policies, sweeps, factor chain",
+       headless::runRenderCommand},
+#ifdef SKEWLAB_HAVE_GUI
+      {"app", "the interactive classroom app (GLFW + Dear ImGui); --frames N runs it headlessly",
+       gui::runAppCommand},
+#endif
   };
   return table;
 }

@@ -1,0 +1,54 @@
+// demo_scenes: abc built with core, evaluated under "chain" and "trs", described for rendering.
+#include "headless/demo_scenes.hpp"
+
+#include "render/describe_scene.hpp"
+
+#include <skewlab/policy.hpp>
+#include <skewlab/transform.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+namespace skewlab::headless {
+
+Hierarchy makeAbcHierarchy(float rotationBDeg) {
+  const auto trs = [](Vec3<float> position, float rotationZDeg, Vec3<float> scale) {
+    return Transform{position, quatFromEulerXYZ(Vec3<float>(0.0f, 0.0f, radians(rotationZDeg))), scale};
+  };
+  Hierarchy h;
+  h.add("A", "", trs({0, 0, 0}, 0.0f, {2, 1, 1}), Shape{1.0f, 1.0f});
+  h.add("B", "A", trs({2, 2, 0}, rotationBDeg, {1, 1, 1}), Shape{1.5f, 1.0f});
+  h.add("C", "", trs({0, 0, 0}, 0.0f, {1, 1, 1}), Shape{0.5f, 0.5f});
+  return h;
+}
+
+std::string_view abcViewName(AbcView view) {
+  switch (view) {
+    case AbcView::chain: return "chain";
+    case AbcView::trs: return "trs";
+    case AbcView::compare: return "compare";
+  }
+  return "?";
+}
+
+std::vector<render::FrameDesc> abcPanels(AbcView view, float rotationBDeg) {
+  const Hierarchy h = makeAbcHierarchy(rotationBDeg);
+  const WorldMatrices<float> chain = evaluateWorld(h, "chain");
+  const WorldMatrices<float> trs = evaluateWorld(h, "trs");
+  char parameter[64];
+  std::snprintf(parameter, sizeof parameter, "B rotation z = %g\xC2\xB0", static_cast<double>(rotationBDeg));
+
+  render::SceneDescription chainDesc{"abc", "chain", parameter, nullptr, {}, true, {}};
+  render::SceneDescription trsDesc{"abc", "trs", parameter, nullptr, {}, true, {}};
+  if (view == AbcView::compare) return {describeScene(h, chain, chainDesc), describeScene(h, trs, trsDesc)};
+  if (view == AbcView::chain) {
+    chainDesc.ghostWorld = &trs;
+    chainDesc.ghostPolicyName = "trs";
+    return {describeScene(h, chain, chainDesc)};
+  }
+  trsDesc.ghostWorld = &chain;
+  trsDesc.ghostPolicyName = "chain";
+  return {describeScene(h, trs, trsDesc)};
+}
+
+}  // namespace skewlab::headless

@@ -1,0 +1,62 @@
+# skewlab_render: OpenGL 3.3 core drawing of a scene plus the Dear ImGui text overlay.
+# No GLFW, no OSMesa here: every GL entry point comes through gl_loader's get-proc table.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+# Dear ImGui's OpenGL3 backend ships as source in libimgui-dev's examples. The prebuilt copy in
+# libimgui.a dlopens libGL, which breaks under OSMesa, so we compile our own with a custom loader.
+find_file(SKEWLAB_IMGUI_OPENGL3_BACKEND imgui_impl_opengl3.cpp
+  PATHS /usr/share/doc/libimgui-dev/examples/backends
+  NO_DEFAULT_PATH)
+find_path(SKEWLAB_IMGUI_BACKENDS_INCLUDE imgui_impl_opengl3_loader.h
+  PATHS /usr/include/imgui/backends ${IMGUI_INCLUDE_DIRS}
+  PATH_SUFFIXES backends)
+if(NOT SKEWLAB_IMGUI_OPENGL3_BACKEND OR NOT SKEWLAB_IMGUI_BACKENDS_INCLUDE)
+  message(FATAL_ERROR
+    "Dear ImGui's OpenGL3 backend source (imgui_impl_opengl3.cpp) or its loader header was not found. "
+    "It is shipped in /usr/share/doc/libimgui-dev/examples/backends/ by the Debian package libimgui-dev. "
+    "Minimal images often strip /usr/share/doc: remove the dpkg 'path-exclude=/usr/share/doc/*' rule "
+    "(e.g. /etc/dpkg/dpkg.cfg.d/excludes) and run 'apt-get install --reinstall libimgui-dev', "
+    "or pass -DSKEWLAB_IMGUI_OPENGL3_BACKEND=/path/to/imgui_impl_opengl3.cpp.")
+endif()
+
+# The backend as an OBJECT library whose objects are put on the final link line of every
+# executable using skewlab_render (see target_link_libraries below), ahead of libimgui.a, so the
+# archive's libGL-dlopening copy is never pulled in.
+add_library(skewlab_imgui_opengl3 OBJECT imgui_gl3_backend.cpp)
+target_compile_definitions(skewlab_imgui_opengl3 PRIVATE
+  SKEWLAB_IMGUI_OPENGL3_BACKEND_SOURCE="${SKEWLAB_IMGUI_OPENGL3_BACKEND}")
+target_include_directories(skewlab_imgui_opengl3 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(skewlab_imgui_opengl3 SYSTEM PRIVATE ${SKEWLAB_IMGUI_BACKENDS_INCLUDE})
+target_link_libraries(skewlab_imgui_opengl3 PRIVATE PkgConfig::IMGUI)
+target_compile_options(skewlab_imgui_opengl3 PRIVATE -w)  # third-party source: not our warnings
+set_target_properties(skewlab_imgui_opengl3 PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Shaders: shaders/*.vert|frag -> one generated .cpp of raw strings, rebuilt when a shader changes.
+set(SKEWLAB_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
+file(GLOB SKEWLAB_SHADER_FILES CONFIGURE_DEPENDS ${SKEWLAB_SHADER_DIR}/*.vert ${SKEWLAB_SHADER_DIR}/*.frag)
+set(SKEWLAB_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp)
+add_custom_command(
+  OUTPUT ${SKEWLAB_EMBEDDED_SHADERS}
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${SKEWLAB_SHADER_DIR} -DOUTPUT=${SKEWLAB_EMBEDDED_SHADERS}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${SKEWLAB_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  COMMENT "Embedding GLSL shaders"
+  VERBATIM)
+
+add_library(skewlab_render STATIC
+  camera.cpp
+  describe_scene.cpp
+  gl_loader.cpp
+  imgui_layer.cpp
+  offscreen_target.cpp
+  renderer.cpp
+  stroke_geometry.cpp
+  ${SKEWLAB_EMBEDDED_SHADERS})
+target_include_directories(skewlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(skewlab_render SYSTEM PRIVATE ${SKEWLAB_IMGUI_BACKENDS_INCLUDE})
+target_link_libraries(skewlab_render
+  PUBLIC skewlab::core glm::glm PkgConfig::IMGUI
+  INTERFACE skewlab_imgui_opengl3 $<TARGET_OBJECTS:skewlab_imgui_opengl3>)
+set_target_properties(skewlab_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
+skewlab_warnings(skewlab_render)

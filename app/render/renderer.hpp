@@ -1,0 +1,70 @@
+#pragma once
+// renderer: draws FrameDescs with OpenGL 3.3 core into the currently bound framebuffer.
+//
+// It does: the world grid, node rectangles (fill + outline), ghost outlines, basis arrows, x/y
+// angle arcs, and queues all text (caption, names, angle values, grid numbers, matrices panel)
+// into a Dear ImGui draw list, so the same code produces headless frames and the GUI's view.
+// Sizes (line widths, arrow heads, fonts) scale with the framebuffer height / 720.
+// It does NOT: create GL contexts, initialise ImGui (imgui_layer.hpp), own framebuffers
+// (offscreen_target.hpp), or compute any number it shows (they come in the FrameDesc, from core).
+#include "render/camera.hpp"
+#include "render/frame_desc.hpp"
+#include "render/gl_loader.hpp"
+#include "render/imgui_layer.hpp"
+#include "render/stroke_geometry.hpp"
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+
+struct ImDrawList;
+
+namespace skewlab::render {
+
+/// Where a frame's text goes: an ImGui draw list (foreground headless, background in the GUI)
+/// and the fonts the current ImGui frame was built with.
+struct TextOverlay {
+  ImDrawList* drawList = nullptr;
+  const OverlayFonts* fonts = nullptr;
+};
+
+class Renderer;
+struct RendererCreateResult {
+  std::unique_ptr<Renderer> renderer;
+  std::string error;  // one line; empty on success
+};
+
+class Renderer {
+ public:
+  /// Loads GL through getProc and builds the shader programs. Requires a current 3.3 core context.
+  static RendererCreateResult create(GetProcFn getProc);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Draws one panel into `panel` of a framebuffer of size `framebuffer`. `framingBounds`, when
+  /// given, replaces the frame's own bounds for auto-framing (panels that must share a scale).
+  void drawFrame(const FrameDesc& frame, Viewport panel, FramebufferSize framebuffer, const TextOverlay& text,
+                 const std::optional<WorldBounds>& framingBounds = std::nullopt);
+
+  /// Draws several panels side by side over the whole framebuffer (equal widths, a divider
+  /// between them). Auto-framed panels with the same camera kind share one scale, so a
+  /// side-by-side comparison is not distorted by framing.
+  void drawPanels(std::span<const FrameDesc> panels, FramebufferSize framebuffer, const TextOverlay& text);
+
+  /// The GL table this renderer loaded; the headless target reuses it.
+  const GlFunctions& gl() const { return gl_; }
+
+ private:
+  explicit Renderer(const GlFunctions& gl) : gl_(gl) {}
+  void upload(Viewport panel, FramebufferSize framebuffer);
+
+  GlFunctions gl_;
+  unsigned fillProgram_ = 0, linesProgram_ = 0;
+  int fillPanelSize_ = -1, linesPanelSize_ = -1;
+  unsigned fillVao_ = 0, fillVbo_ = 0, linesVao_ = 0, linesVbo_ = 0;
+  StrokeGeometry geometry_;
+};
+
+}  // namespace skewlab::render

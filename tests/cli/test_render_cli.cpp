@@ -1,0 +1,72 @@
+// `skewlab render` from the outside: what it writes, and one-line errors for bad requests.
+#include <doctest/doctest.h>
+
+#include "run_process.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <vector>
+
+namespace {
+skewlab::test::ProcessResult runSkewlab(const std::string& args) {
+  return skewlab::test::runCommand(std::string(SKEWLAB_EXE) + " " + args);
+}
+std::filesystem::path scratch(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("skewlab-render-cli-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+}  // namespace
+
+TEST_CASE("render writes one PNG, or a numbered sequence for a sweep and a lesson") {
+  const auto dir = scratch("ok");
+  const auto one = runSkewlab("render --scene abc --compare chain,trs --size 320x180 --output " + (dir / "one.png").string());
+  REQUIRE_MESSAGE(one.exitCode == 0, one.err);
+  CHECK(std::filesystem::file_size(dir / "one.png") > 1000);
+  const auto sweep = runSkewlab("render --mode decompose-temporal --sweep B.rotation.z=0:90:5 --size 320x180 --quiet --out " + (dir / "sweep").string());
+  REQUIRE_MESSAGE(sweep.exitCode == 0, sweep.err);
+  for (int i = 0; i < 5; ++i) CHECK(std::filesystem::exists(dir / "sweep" / ("frame_000" + std::to_string(i) + ".png")));
+  CHECK_FALSE(std::filesystem::exists(dir / "sweep" / "frame_0005.png"));
+  const auto lesson = runSkewlab("render --lesson factor-chain --frames 4 --size 320x180 --quiet --out " + (dir / "lesson").string());
+  REQUIRE_MESSAGE(lesson.exitCode == 0, lesson.err);
+  CHECK(std::filesystem::exists(dir / "lesson" / "frame_0003.png"));
+  int temps = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) temps += e.path().string().find(".tmp-") != std::string::npos;
+  CHECK(temps == 0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("render: bad requests are one line and a non-zero exit, and write nothing") {
+  const auto dir = scratch("bad");
+  struct Case {
+    std::string args;
+    int exitCode;
+    std::string expected;
+  };
+  const std::string out = " --output " + (dir / "x.png").string();
+  const std::vector<Case> cases{
+      {"render --scene abc", 2, "say where to write"},
+      {"render --size 0x720" + out, 2, "out of range"},
+      {"render --size -5x720" + out, 2, "out of range"},
+      {"render --size 1280" + out, 2, "expected WxH"},
+      {"render --size 60000x60000" + out, 1, ""},
+      {"render --lesson dance" + out, 2, "unknown lesson \"dance\""},
+      {"render --mode wobble" + out, 2, "unknown mode \"wobble\""},
+      {"render --compare chain,nope" + out, 2, "unknown mode \"nope\""},
+      {"render --scene nowhere" + out, 2, "unknown scene \"nowhere\""},
+      {"render --lesson factor-chain --node Z" + out, 2, "no node \"Z\""},
+      {"render --lesson factor-chain --at 7" + out, 2, "from 0 to 5"},
+      {"render --sweep B.rotation.z=0:90:3" + out, 2, "use --out DIR"},
+      {"render --output /proc/nonexistent/dir/x.png", 1, "/proc/nonexistent/dir"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.args);
+    const auto r = runSkewlab(c.args);
+    CHECK(r.exitCode == c.exitCode);
+    CHECK_MESSAGE(r.err.find(c.expected) != std::string::npos, r.err);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+  CHECK(std::filesystem::is_empty(dir));
+  std::filesystem::remove_all(dir);
+}

@@ -1,0 +1,23 @@
+# Render tests (label: render): golden images of the abc demo frames, error paths, sequences,
+# and byte-identical output across llvmpipe thread counts.
+add_executable(skewlab_render_tests render_tests.cpp)
+target_link_libraries(skewlab_render_tests PRIVATE skewlab_headless doctest::doctest)
+target_compile_definitions(skewlab_render_tests PRIVATE
+  SKEWLAB_SCREENSHOTS_DIR="${PROJECT_SOURCE_DIR}/screenshots"
+  SKEWLAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  SKEWLAB_EXE="$<TARGET_FILE:skewlab>")
+add_dependencies(skewlab_render_tests skewlab)
+skewlab_warnings(skewlab_render_tests)
+doctest_discover_tests(skewlab_render_tests PROPERTIES LABELS render)
+
+add_test(NAME render.same_across_llvmpipe_threads
+  COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:skewlab_render_demo>
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/lp-threads -P ${CMAKE_CURRENT_SOURCE_DIR}/same_across_threads.cmake)
+set_tests_properties(render.same_across_llvmpipe_threads PROPERTIES LABELS render)
+
+# Re-bless the goldens in screenshots/ from this build: cmake --build <dir> --target bless-goldens
+add_custom_target(bless-goldens
+  COMMAND ${CMAKE_COMMAND} -E env SKEWLAB_BLESS=1 $<TARGET_FILE:skewlab_render_tests> "--test-case=golden*"
+  DEPENDS skewlab_render_tests
+  COMMENT "Re-blessing the goldens in screenshots/"
+  VERBATIM)

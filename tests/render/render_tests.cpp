@@ -1,0 +1,233 @@
+// Golden-image and error-path tests of the headless renderer (label: render).
+//
+// Goldens live in <repo>/screenshots/abc-{chain,trs,compare}.png. A frame passes when it has the
+// golden's size, no channel differs by more than 2, and at most 1% of pixels differ at all (on the
+// Mesa these were blessed with, frames are byte-identical). A failure writes <name>.actual.png and
+// <name>.diff.png into the build directory and names them. Re-bless with
+//   SKEWLAB_BLESS=1 ctest -L render -R golden     or     cmake --build <dir> --target bless-goldens
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
+#include "headless/demo_scenes.hpp"
+#include "headless/headless_renderer.hpp"
+#include "headless/png_writer.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace fs = std::filesystem;
+using namespace skewlab::headless;
+using skewlab::render::RgbaImage;
+
+namespace {
+
+HeadlessRenderer& sharedRenderer() {
+  static HeadlessRendererResult created = [] {
+    HeadlessOptions options;
+    options.quiet = true;
+    return HeadlessRenderer::create(options);
+  }();
+  if (!created.renderer) FAIL("headless renderer unavailable: " << created.error);
+  return *created.renderer;
+}
+
+bool blessing() {
+  const char* v = std::getenv("SKEWLAB_BLESS");
+  return v != nullptr && std::string(v) == "1";
+}
+
+struct Comparison {
+  bool sameSize = false;
+  int maxChannelDelta = 0;
+  long long differingPixels = 0;
+  long long totalPixels = 0;
+  RgbaImage diff;  // faded actual, differing pixels in red (brighter = larger difference)
+};
+
+Comparison compareImages(const RgbaImage& actual, const RgbaImage& golden) {
+  Comparison c;
+  c.sameSize = actual.width == golden.width && actual.height == golden.height;
+  if (!c.sameSize) return c;
+  c.totalPixels = static_cast<long long>(actual.width) * actual.height;
+  c.diff = actual;
+  for (long long i = 0; i < c.totalPixels; ++i) {
+    int delta = 0;
+    for (int ch = 0; ch < 3; ++ch)
+      delta = std::max(delta, std::abs(int(actual.pixels[std::size_t(4 * i + ch)]) - int(golden.pixels[std::size_t(4 * i + ch)])));
+    c.maxChannelDelta = std::max(c.maxChannelDelta, delta);
+    std::uint8_t* d = &c.diff.pixels[std::size_t(4 * i)];
+    if (delta > 0) {
+      ++c.differingPixels;
+      d[0] = 255;
+      d[1] = d[2] = static_cast<std::uint8_t>(std::max(0, 160 - 8 * delta));
+    } else {
+      for (int ch = 0; ch < 3; ++ch) d[ch] = static_cast<std::uint8_t>(200 + d[ch] / 5);  // faded context
+    }
+    d[3] = 255;
+  }
+  return c;
+}
+
+void checkGoldenImage(const std::string& name, const ImageResult& actual) {
+  const fs::path golden = fs::path(SKEWLAB_SCREENSHOTS_DIR) / (name + ".png");
+  REQUIRE_MESSAGE(actual, actual.error);
+
+  if (blessing()) {
+    const PngWriteResult written = writePng(golden, actual.image);
+    REQUIRE_MESSAGE(written, written.error);
+    MESSAGE("blessed " << golden.string());
+    return;
+  }
+  const fs::path failures = fs::path(SKEWLAB_TEST_OUTPUT_DIR) / "golden-failures";
+  const fs::path actualPath = failures / (name + ".actual.png"), diffPath = failures / (name + ".diff.png");
+  std::error_code ec;
+  fs::remove(actualPath, ec);
+  fs::remove(diffPath, ec);
+
+  const PngReadResult expected = readPng(golden);
+  if (!expected.error.empty()) {
+    fs::create_directories(failures, ec);
+    (void)writePng(actualPath, actual.image);
+    FAIL("missing golden " << golden.string() << " (" << expected.error << "); actual frame written to "
+                           << actualPath.string() << "; bless with SKEWLAB_BLESS=1");
+  }
+  const Comparison c = compareImages(actual.image, expected.image);
+  const bool pass = c.sameSize && c.maxChannelDelta <= 2 && c.differingPixels * 100 <= c.totalPixels;
+  if (!pass) {
+    fs::create_directories(failures, ec);
+    (void)writePng(actualPath, actual.image);
+    if (c.sameSize) (void)writePng(diffPath, c.diff);
+    FAIL(name << " differs from " << golden.string() << ": "
+              << (c.sameSize ? std::to_string(c.differingPixels) + " of " + std::to_string(c.totalPixels) +
+                                   " pixels differ, max channel delta " + std::to_string(c.maxChannelDelta)
+                             : "size " + std::to_string(actual.image.width) + "x" + std::to_string(actual.image.height) +
+                                   " vs " + std::to_string(expected.image.width) + "x" +
+                                   std::to_string(expected.image.height))
+              << "; actual: " << actualPath.string() << (c.sameSize ? "; diff: " + diffPath.string() : std::string()));
+  }
+}
+
+void checkGolden(AbcView view) {
+  checkGoldenImage("abc-" + std::string(abcViewName(view)), sharedRenderer().renderImage(abcPanels(view), 1280, 720));
+}
+
+fs::path scratchDir(const std::string& leaf);
+
+// Runs `skewlab render ARGS` (the user-facing command) and compares the PNG it wrote at `produced`.
+void checkCommandGolden(const std::string& name, const std::string& args, const std::string& produced) {
+  const fs::path dir = scratchDir("cmd-" + name);
+  fs::create_directories(dir);
+  const std::string command = std::string(SKEWLAB_EXE) + " render --quiet " + args + " >" + (dir / "log.txt").string() + " 2>&1";
+  std::string replaced = command;
+  for (std::size_t at; (at = replaced.find("{DIR}")) != std::string::npos;) replaced.replace(at, 5, dir.string());
+  const int status = std::system(replaced.c_str());
+  REQUIRE_MESSAGE(status == 0, "failed: " << replaced);
+  std::string producedPath = produced;
+  for (std::size_t at; (at = producedPath.find("{DIR}")) != std::string::npos;) producedPath.replace(at, 5, dir.string());
+  const PngReadResult image = readPng(producedPath);
+  REQUIRE_MESSAGE(image.error.empty(), image.error);
+  checkGoldenImage(name, ImageResult{image.image, {}});
+}
+
+fs::path scratchDir(const std::string& leaf) {
+  const fs::path dir = fs::path(SKEWLAB_TEST_OUTPUT_DIR) / "scratch" / leaf;
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("golden: abc chain") { checkGolden(AbcView::chain); }
+TEST_CASE("golden: abc trs") { checkGolden(AbcView::trs); }
+TEST_CASE("golden: abc compare") { checkGolden(AbcView::compare); }
+TEST_CASE("golden: skewlab render, abc chain with the trs ghost") {
+  checkCommandGolden("abc-chain-ghost-trs", "--scene abc --mode chain --ghost trs --output {DIR}/out.png", "{DIR}/out.png");
+}
+TEST_CASE("golden: skewlab render, factor-chain lesson midpoint") {
+  checkCommandGolden("lesson-factor-chain-mid", "--scene abc --lesson factor-chain --at 2.5 --output {DIR}/out.png",
+                     "{DIR}/out.png");
+}
+TEST_CASE("golden: skewlab render, decompose sweep step at 60 deg (past 45)") {
+  // Frame 4 of 0:90:7 is 60 deg: identity snuggle has swapped B's stretch axes, so B is 1 x 2.
+  checkCommandGolden("abc-decompose-sweep-60", "--scene abc --mode decompose --ghost trs --sweep B.rotation.z=0:90:7 --out {DIR}",
+                     "{DIR}/frame_0004.png");
+}
+
+TEST_CASE("rendering the same frame twice is byte-identical") {
+  const auto panels = abcPanels(AbcView::compare);
+  const ImageResult a = sharedRenderer().renderImage(panels, 640, 360);
+  const ImageResult b = sharedRenderer().renderImage(panels, 640, 360);
+  REQUIRE(a);
+  REQUIRE(b);
+  CHECK(a.image.pixels == b.image.pixels);
+}
+
+TEST_CASE("bad sizes are one-line errors, not crashes") {
+  const auto panels = abcPanels(AbcView::chain);
+  for (const auto& [w, h] : {std::pair{0, 720}, std::pair{1280, 0}, std::pair{-4, 10}, std::pair{100000, 720}}) {
+    CAPTURE(w);
+    CAPTURE(h);
+    const ImageResult r = sharedRenderer().renderImage(panels, w, h);
+    CHECK_FALSE(r);
+    CHECK(r.error.find("bad image size") != std::string::npos);
+    CHECK(r.error.find('\n') == std::string::npos);
+  }
+  const fs::path dir = scratchDir("bad-size");
+  const HeadlessResult png = sharedRenderer().renderToPng(panels, 0, 0, dir / "x.png");
+  CHECK_FALSE(png);
+  CHECK_FALSE(fs::exists(dir / "x.png"));
+}
+
+TEST_CASE("unwritable destinations are one-line errors and leave no file") {
+  const auto panels = abcPanels(AbcView::chain);
+  const fs::path dir = scratchDir("unwritable");
+  fs::create_directories(dir);
+  {  // a parent that is a regular file
+    std::FILE* f = std::fopen((dir / "file").c_str(), "w");
+    REQUIRE(f != nullptr);
+    std::fclose(f);
+    const HeadlessResult r = sharedRenderer().renderToPng(panels, 320, 180, dir / "file" / "out.png");
+    CHECK_FALSE(r);
+    CHECK(r.error.find('\n') == std::string::npos);
+  }
+  {  // the output is a directory
+    const HeadlessResult r = sharedRenderer().renderToPng(panels, 320, 180, dir);
+    CHECK_FALSE(r);
+  }
+  {  // a sequence into /proc
+    const HeadlessResult r = sharedRenderer().renderSequence(
+        2, [&](int) { return panels; }, 320, 180, "/proc/skewlab-no-such-dir/frames");
+    CHECK_FALSE(r);
+    CHECK(r.error.find("/proc/skewlab-no-such-dir/frames") != std::string::npos);
+  }
+}
+
+TEST_CASE("a sequence writes numbered, complete PNGs and no temp files") {
+  const fs::path dir = scratchDir("sequence");
+  const HeadlessResult r = sharedRenderer().renderSequence(
+      5, [](int i) { return abcPanels(AbcView::chain, 20.0f * static_cast<float>(i)); }, 320, 180, dir);
+  REQUIRE_MESSAGE(r, r.error);
+  CHECK(r.framesWritten == 5);
+  int pngs = 0, others = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) (entry.path().extension() == ".png" ? pngs : others)++;
+  CHECK(pngs == 5);
+  CHECK(others == 0);
+  for (int i = 0; i < 5; ++i) {
+    const PngReadResult back = readPng(dir / sequenceFileName("frame_", i, 5));
+    REQUIRE_MESSAGE(back.error.empty(), back.error);
+    CHECK(back.image.width == 320);
+    CHECK(back.image.height == 180);
+  }
+  CHECK(sequenceFileName("frame_", 7, 60) == "frame_0007.png");
+  CHECK(sequenceFileName("frame_", 7, 20000) == "frame_00007.png");
+}
+
+TEST_CASE("a 4K frame renders (sizes scale with the framebuffer height)") {
+  const ImageResult r = sharedRenderer().renderImage(abcPanels(AbcView::chain), 3840, 2160);
+  REQUIRE_MESSAGE(r, r.error);
+  CHECK(r.image.width == 3840);
+  CHECK(r.image.pixels.size() == std::size_t(3840) * 2160 * 4);
+}
