@@ -5,6 +5,7 @@
 // the translation linearly). The renderer and the app both draw exactly these matrices.
 // What it does NOT do: decompose (pass core's AffineDecomposition) or know about time or frames.
 #include "decompose/affine.hpp"
+#include "transform.hpp"
 
 #include <algorithm>
 #include <array>

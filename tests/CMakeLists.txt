@@ -15,8 +15,9 @@ doctest_discover_tests(skewlab_core_tests PROPERTIES LABELS core)
 
 if(SKEWLAB_BUILD_APP)
   add_subdirectory(cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
-    add_subdirectory(render)
+  add_subdirectory(render)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
+    add_subdirectory(gui)
   endif()
 endif()
 
@@ -25,3 +26,8 @@ add_test(NAME "install: find_package(skewlab) from a consumer project"
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 set_tests_properties("install: find_package(skewlab) from a consumer project" PROPERTIES LABELS install)
+
+# Benchmarks (tests/bench): built in Release when Google Benchmark and Eigen3 are found; never a CTest test.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

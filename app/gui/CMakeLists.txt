@@ -1,0 +1,31 @@
+# skewlab_gui: the interactive app (`skewlab app`): Dear ImGui panels over the renderer, in a GLFW
+# window or, with --frames, in the headless OSMesa path (app/headless). No GL calls of its own:
+# drawing goes through skewlab_render, the GL context through GLFW or skewlab_headless.
+find_package(glfw3 CONFIG REQUIRED)
+
+add_library(skewlab_gui STATIC
+  app_command.cpp
+  app_state.cpp
+  factor_chain.cpp
+  frame_loop.cpp
+  headless_app.cpp
+  ini_path.cpp
+  input_script.cpp
+  panels.cpp
+  state_dump.cpp
+  window_app.cpp)
+target_include_directories(skewlab_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# skewlab_cli (args, scene selection) is defined later in app/CMakeLists.txt; CMake resolves it at
+# generate time. skewlab_headless brings skewlab_render and the project's own ImGui OpenGL3 backend.
+target_link_libraries(skewlab_gui
+  PUBLIC skewlab_headless skewlab_render skewlab::core
+  PRIVATE skewlab_cli glfw nlohmann_json::nlohmann_json)
+skewlab_warnings(skewlab_gui)
+
+# A stand-alone `skewlab app` for development and the GUI tests, until (and besides) the skewlab
+# executable registering the subcommand: skewlab_gui_dev ARGS == skewlab app ARGS.
+add_executable(skewlab_gui_dev dev_main.cpp)
+target_link_libraries(skewlab_gui_dev PRIVATE skewlab_gui skewlab_cli)
+skewlab_warnings(skewlab_gui_dev)
+
+

@@ -1,0 +1,145 @@
+// app_command: argument parsing for `skewlab app` and the choice of host (window or headless).
+// It does NOT draw or own GL state (app_host.hpp).
+#include "gui/app_command.hpp"
+
+#include "gui/app_host.hpp"
+#include "gui/panels.hpp"
+
+#include "cli/args.hpp"
+#include "cli/scene_options.hpp"
+
+#include <iostream>
+
+namespace skewlab::gui {
+
+std::string appCommandHelp() {
+  std::string s =
+      "usage: skewlab app [--scene abc|PATH] [--policy NAME] [--compare NAME] [--split] [--lesson NAME]\n"
+      "                   [--select NODE] [--set NODE.FIELD=VALUE]... [--play] [--size WxH]\n"
+      "                   [--frames N --screenshot FILE.png [--script FILE] [--dump-state FILE.json]]\n"
+      "                   [--window-frames N --screenshot FILE.png] [--benchmark-frames N]\n\n"
+      "The interactive lesson app. Without --frames it opens a window (needs a display); with\n"
+      "--frames it runs the same UI for N frames offscreen (OSMesa) and saves the last frame.\n\n"
+      "  --scene SPEC          preset (" ;
+  bool first = true;
+  for (std::string_view n : presetNames()) { s += (first ? "" : ", ") + std::string(n); first = false; }
+  s += ") or a scene JSON file; default abc\n"
+       "  --policy NAME         " + cli::policyNamesJoined("|") + " (default: the first)\n"
+       "  --compare NAME        the second policy (split view, dashed ghost)\n"
+       "  --split               start in split view\n"
+       "  --lesson NAME         scene|factor-chain|polar|snuggle\n"
+       "  --select NODE         the selected node (default: the second node, B in abc)\n"
+       "  --set A=V             edit a parameter first, as in 'skewlab world --set'\n"
+       "  --play                start the factor-chain lesson playing\n"
+       "  --size WxH            window size / headless image size (default 1280x720)\n"
+       "  --frames N            headless: run N frames (plus one warm-up frame)\n"
+       "  --screenshot FILE     headless: PNG of the last frame (atomic write)\n"
+       "  --script FILE         headless: simulated input, one event per line, e.g.\n"
+       "                          frame 2 mouse \"Inspector/rotation z\"\n"
+       "                          frame 3 down left\n"
+       "                          frame 5 mouse \"Inspector/rotation z\" 60 0\n"
+       "                          frame 6 up left\n"
+       "                          frame 8 key 2          (also: key s ctrl, text \"B2\", wheel -1)\n"
+       "  --dump-state FILE     JSON of scene, policy, selection and world matrices after the last frame\n"
+       "  --window-frames N     window: close after N frames (with --screenshot: save the last one)\n"
+       "  --benchmark-frames N  window: no vsync, time N frames, print median and 99th percentile\n\n"
+       "keys:\n";
+  for (const ShortcutRow& r : shortcutTable()) s += "  " + std::string(r.keys) + "  \t" + r.action + "\n";
+  return s;
+}
+
+namespace {
+
+std::pair<int, int> parseSize(const std::string& text) {
+  const auto x = text.find('x');
+  if (x == std::string::npos) throw cli::UsageError("--size wants WxH, e.g. 1280x720, not \"" + text + "\"");
+  const auto w = cli::parseInteger(text.substr(0, x), "--size width", 64, 16384);
+  const auto h = cli::parseInteger(text.substr(x + 1), "--size height", 64, 16384);
+  return {static_cast<int>(w), static_cast<int>(h)};
+}
+
+}  // namespace
+
+int runAppCommand(std::vector<std::string> args) {
+  cli::ArgCursor cursor(std::move(args));
+  std::string sceneSpec = "abc", policy, compare, lesson, select;
+  std::vector<std::string> sets;
+  bool split = false, play = false;
+  std::string scriptPath;
+  AppOptions options;
+  bool sizeGiven = false;
+  while (!cursor.done()) {
+    if (cursor.flag("--help") || cursor.flag("-h")) {
+      std::cout << appCommandHelp();
+      return cli::kExitOk;
+    }
+    if (auto v = cursor.option("--scene")) sceneSpec = *v;
+    else if (auto v = cursor.option("--policy")) policy = cli::checkPolicy(*v);
+    else if (auto v = cursor.option("--compare")) compare = cli::checkPolicy(*v);
+    else if (auto v = cursor.option("--lesson")) {
+      if (!parseLesson(*v)) throw cli::UsageError("unknown lesson \"" + *v + "\" (scene, factor-chain, polar, snuggle)");
+      lesson = *v;
+    } else if (auto v = cursor.option("--select")) select = *v;
+    else if (auto v = cursor.option("--set")) sets.push_back(*v);
+    else if (cursor.flag("--split")) split = true;
+    else if (cursor.flag("--play")) play = true;
+    else if (auto v = cursor.option("--size")) {
+      std::tie(options.width, options.height) = parseSize(*v);
+      sizeGiven = true;
+    } else if (auto v = cursor.option("--frames"))
+      options.frames = static_cast<int>(cli::parseInteger(*v, "--frames", 1, 1000000));
+    else if (auto v = cursor.option("--screenshot")) options.screenshot = *v;
+    else if (auto v = cursor.option("--script")) scriptPath = *v;
+    else if (auto v = cursor.option("--dump-state")) options.dumpState = *v;
+    else if (auto v = cursor.option("--window-frames"))
+      options.exitAfterFrames = static_cast<int>(cli::parseInteger(*v, "--window-frames", 1, 1000000));
+    else if (auto v = cursor.option("--benchmark-frames"))
+      options.benchmarkFrames = static_cast<int>(cli::parseInteger(*v, "--benchmark-frames", 1, 1000000));
+    else throw cli::UsageError("unknown argument \"" + cursor.peek() + "\"");
+  }
+  (void)sizeGiven;
+  const bool headless = options.frames > 0;
+  if (headless && (options.exitAfterFrames > 0 || options.benchmarkFrames > 0))
+    throw cli::UsageError("--frames (headless) cannot be combined with --window-frames or --benchmark-frames");
+  if (!scriptPath.empty() && !headless) throw cli::UsageError("--script needs --frames N (it drives the headless run)");
+  if (!options.screenshot.empty() && !headless && options.exitAfterFrames == 0)
+    throw cli::UsageError("--screenshot needs --frames N (headless) or --window-frames N (window)");
+  if (headless && options.screenshot.empty() && options.dumpState.empty())
+    throw cli::UsageError("--frames needs --screenshot FILE.png and/or --dump-state FILE.json (nothing would be kept)");
+  if (!options.screenshot.empty() && options.screenshot.extension() != ".png")
+    throw cli::UsageError("--screenshot wants a .png file, not \"" + options.screenshot.string() + "\"");
+  if (headless) options.screenshotAfterFrames.clear();
+  else options.screenshotAfterFrames = options.screenshot;
+
+  Scene scene = cli::resolveScene(sceneSpec);
+  for (const std::string& s : sets) cli::applySet(scene, s);
+  if (!scriptPath.empty()) {
+    ScriptParseResult parsed = loadInputScript(scriptPath);
+    if (!parsed.script) throw cli::InputError(parsed.error);
+    options.script = std::move(parsed.script);
+  }
+
+  AppState state = makeInitialState(std::move(scene));
+  if (sceneSpec != "abc" && !makePreset(sceneSpec)) state.scenePath = sceneSpec;
+  if (!policy.empty()) state.policy = policy;
+  if (!compare.empty()) state.comparePolicy = compare;
+  state.splitView = split;
+  if (!lesson.empty()) state.lesson = *parseLesson(lesson);
+  if (play) {
+    state.lesson = Lesson::factorChain;
+    state.chain.playing = true;
+  }
+  if (options.benchmarkFrames > 0 && state.lesson == Lesson::factorChain) state.chain.playing = true;
+  if (!select.empty()) {
+    const auto found = state.scene.hierarchy.find(select);
+    if (!found) throw cli::UsageError("--select: no node named \"" + select + "\" in scene " + state.scene.name);
+    state.selected = *found;
+  }
+  state.lessonTabRequested = true;
+
+  const HostResult result = headless ? runHeadless(state, options) : runWindowed(state, options);
+  if (!result.error.empty()) throw cli::InputError(result.error);
+  return result.exitCode;
+}
+
+}  // namespace skewlab::gui

@@ -1,0 +1,46 @@
+#pragma once
+// app_host: the two hosts of the per-frame UI (frame_loop.hpp) and what they share.
+//   runWindowed: a GLFW window, GL 3.3 core, 4x MSAA, vsync, hi-DPI through the framebuffer size.
+//   runHeadless: N frames in the OSMesa path (app/headless), input from a script, last frame -> PNG.
+// They do NOT parse arguments (app_command.cpp) and draw nothing themselves (frame_loop.cpp).
+#include "gui/app_state.hpp"
+#include "gui/input_script.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace skewlab::gui {
+
+struct AppOptions {
+  int width = 1280, height = 720;          // window size (screen coords) / headless framebuffer
+  int frames = 0;                          // > 0: headless
+  std::filesystem::path screenshot;        // headless: PNG of the last frame
+  std::optional<InputScript> script;
+  std::filesystem::path dumpState;         // JSON of scene + policy + world after the last frame
+  int benchmarkFrames = 0;                 // windowed: time this many frames, print median / p99
+  std::filesystem::path screenshotAfterFrames;  // windowed smoke test: PNG after `exitAfterFrames`
+  int exitAfterFrames = 0;                 // windowed: close after this many frames (0: never)
+};
+
+/// Outcome of a host run: exit code and one line on failure.
+struct HostResult {
+  int exitCode = 0;
+  std::string error;
+};
+
+HostResult runWindowed(AppState& state, const AppOptions& options);
+HostResult runHeadless(AppState& state, const AppOptions& options);
+
+/// `$XDG_CONFIG_HOME/skewlab/imgui.ini`, else `~/.config/skewlab/imgui.ini` (directory created).
+/// Empty when neither variable is set or the directory cannot be created (ImGui then saves nothing).
+std::string imguiIniPath();
+
+/// Writes {"scene": <scene JSON>, "policy", "comparePolicy", "selected", "lesson", "world": {...}}
+/// atomically. Empty on success, else one line.
+std::string writeStateDump(const AppState& state, const std::filesystem::path& path);
+
+/// A screenshot file name in `directory`: skewlab-YYYYmmdd-HHMMSS[-N].png, not yet taken.
+std::filesystem::path nextScreenshotPath(const std::filesystem::path& directory);
+
+}  // namespace skewlab::gui

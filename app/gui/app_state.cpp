@@ -1,0 +1,193 @@
+// app_state: the app's document and view state, policy evaluation through core, hierarchy edits.
+// It does NOT draw or read input.
+#include "gui/app_state.hpp"
+
+#include <skewlab/transform.hpp>
+
+#include <algorithm>
+#include <functional>
+
+namespace skewlab::gui {
+
+std::string_view lessonName(Lesson lesson) {
+  switch (lesson) {
+    case Lesson::scene: return "scene";
+    case Lesson::factorChain: return "factor-chain";
+    case Lesson::polar: return "polar";
+    case Lesson::snuggle: return "snuggle";
+  }
+  return "scene";
+}
+
+std::optional<Lesson> parseLesson(std::string_view name) {
+  for (Lesson l : {Lesson::scene, Lesson::factorChain, Lesson::polar, Lesson::snuggle})
+    if (lessonName(l) == name) return l;
+  return std::nullopt;
+}
+
+AppState makeInitialState(Scene scene) {
+  AppState s;
+  s.scene = std::move(scene);
+  s.originalScene = s.scene;
+  const auto catalog = policyCatalog();
+  s.policy = catalog.empty() ? std::string() : std::string(catalog[0].name);
+  s.comparePolicy = catalog.size() > 1 ? std::string(catalog[1].name) : s.policy;
+  s.selected = s.scene.hierarchy.empty() ? kNoParent : std::min<NodeIndex>(1, s.scene.hierarchy.size() - 1);
+  return s;
+}
+
+namespace {
+void evaluateOne(const Hierarchy& h, const std::string& name, std::unique_ptr<InheritancePolicy<float>>& object,
+                 WorldMatrices<float>& out) {
+  if (!object || object->name() != name) object = makePolicy<float>(name);
+  out.world.assign(static_cast<std::size_t>(h.size()), Mat4<float>(1.0f));
+  if (object) object->evaluateInto(h, out.world);
+}
+}  // namespace
+
+void evaluate(AppState& state) {
+  const Hierarchy& h = state.scene.hierarchy;
+  if (state.selected >= h.size()) state.selected = h.empty() ? kNoParent : h.size() - 1;
+  evaluateOne(h, state.policy, state.policyObject, state.world);
+  evaluateOne(h, state.comparePolicy, state.comparePolicyObject, state.compareWorld);
+
+  LessonResults& l = state.lessons;
+  l.valid = state.selected >= 0 && state.selected < h.size();
+  if (!l.valid) return;
+  const Mat4<float>& m = state.world.world[static_cast<std::size_t>(state.selected)];
+  l.decomposition = affineDecompose(m);
+  PolarOptions plain{PolarMethod::newton, 20, true}, scaled{PolarMethod::scaled, 20, true};
+  l.polarPlain = polarDecompose(linearPart(m), plain);
+  l.polarScaled = polarDecompose(linearPart(m), scaled);
+  AffineOptions options;
+  if (state.snuggle.previousFrameReference && state.snuggle.previousU)
+    options.snuggleReference = Mat3<double>(*state.snuggle.previousU);
+  l.snuggled = affineDecompose(m, options);
+  l.shearFree = recomposeShearFree(l.snuggled);
+  state.snuggle.previousU = l.snuggled.U;
+}
+
+bool selectPolicyByIndex(AppState& state, std::size_t index) {
+  const auto catalog = policyCatalog();
+  if (index >= catalog.size()) return false;
+  state.policy = std::string(catalog[index].name);
+  return true;
+}
+
+void replaceScene(AppState& state, Scene scene, std::filesystem::path path) {
+  state.scene = std::move(scene);
+  state.originalScene = state.scene;
+  state.scenePath = std::move(path);
+  state.dirty = false;
+  const NodeIndex n = state.scene.hierarchy.size();
+  state.selected = n == 0 ? kNoParent : std::min<NodeIndex>(1, n - 1);
+  state.chain = {};
+  state.polar = {};
+  state.snuggle.previousU.reset();
+  if (state.policyObject) state.policyObject->reset();
+  if (state.comparePolicyObject) state.comparePolicyObject->reset();
+}
+
+bool isAncestorOrSelf(const Hierarchy& h, NodeIndex ancestor, NodeIndex node) {
+  for (NodeIndex p = node; p != kNoParent; p = h[p].parent)
+    if (p == ancestor) return true;
+  return false;
+}
+
+namespace {
+
+/// Rebuilds a hierarchy from nodes whose parent indices refer to `nodes` (any order, no cycles),
+/// depth-first from the roots in their original order, so parents precede children and siblings
+/// keep their relative order. `oldToNew` receives the index map.
+Hierarchy rebuildParentsFirst(const std::vector<Hierarchy::Node>& nodes, std::vector<NodeIndex>& oldToNew) {
+  const auto n = static_cast<NodeIndex>(nodes.size());
+  std::vector<std::vector<NodeIndex>> children(nodes.size());
+  std::vector<NodeIndex> roots;
+  for (NodeIndex i = 0; i < n; ++i) {
+    const NodeIndex p = nodes[static_cast<std::size_t>(i)].parent;
+    (p == kNoParent ? roots : children[static_cast<std::size_t>(p)]).push_back(i);
+  }
+  oldToNew.assign(nodes.size(), kNoParent);
+  Hierarchy out;
+  const std::function<void(NodeIndex)> visit = [&](NodeIndex i) {
+    Hierarchy::Node node = nodes[static_cast<std::size_t>(i)];
+    node.parent = node.parent == kNoParent ? kNoParent : oldToNew[static_cast<std::size_t>(node.parent)];
+    oldToNew[static_cast<std::size_t>(i)] = out.add(std::move(node));
+    for (NodeIndex c : children[static_cast<std::size_t>(i)]) visit(c);
+  };
+  for (NodeIndex r : roots) visit(r);
+  return out;
+}
+
+}  // namespace
+
+std::string addChildNode(AppState& state, NodeIndex parent) {
+  Hierarchy& h = state.scene.hierarchy;
+  if (parent != kNoParent && (parent < 0 || parent >= h.size())) return "no such parent node";
+  std::string name;
+  for (int k = h.size() + 1;; ++k) {
+    name = "node " + std::to_string(k);
+    if (!h.find(name)) break;
+  }
+  Hierarchy::Node node;
+  node.name = name;
+  node.parent = parent;
+  node.local.position = parent == kNoParent ? Vec3<float>(0.0f) : Vec3<float>(1.5f, 0.0f, 0.0f);
+  node.shape = {1.0f, 0.5f};
+  // Appending keeps parents before children: the parent already exists.
+  state.selected = h.add(std::move(node));
+  state.dirty = true;
+  return {};
+}
+
+std::string deleteNode(AppState& state, NodeIndex index) {
+  const Hierarchy& h = state.scene.hierarchy;
+  if (index < 0 || index >= h.size()) return "no node selected";
+  std::vector<Hierarchy::Node> kept;
+  std::vector<NodeIndex> oldToKept(static_cast<std::size_t>(h.size()), kNoParent);
+  for (NodeIndex i = 0; i < h.size(); ++i) {
+    if (isAncestorOrSelf(h, index, i)) continue;
+    Hierarchy::Node node = h[i];
+    // Parents come first, so the parent's new index is already known.
+    node.parent = node.parent == kNoParent ? kNoParent : oldToKept[static_cast<std::size_t>(node.parent)];
+    oldToKept[static_cast<std::size_t>(i)] = static_cast<NodeIndex>(kept.size());
+    kept.push_back(std::move(node));
+  }
+  std::vector<NodeIndex> map;
+  state.scene.hierarchy = rebuildParentsFirst(kept, map);
+  state.selected = state.scene.hierarchy.empty() ? kNoParent : 0;
+  state.dirty = true;
+  return {};
+}
+
+std::string reparentNode(AppState& state, NodeIndex child, NodeIndex newParent) {
+  const Hierarchy& h = state.scene.hierarchy;
+  if (child < 0 || child >= h.size()) return "no such node";
+  if (newParent != kNoParent && (newParent < 0 || newParent >= h.size())) return "no such parent node";
+  if (h[child].parent == newParent) return {};
+  if (newParent != kNoParent && isAncestorOrSelf(h, child, newParent))
+    return "cannot make \"" + h[newParent].name + "\" the parent of \"" + h[child].name +
+           "\": it is inside that node's subtree (a cycle)";
+  std::vector<Hierarchy::Node> nodes(h.nodes().begin(), h.nodes().end());
+  nodes[static_cast<std::size_t>(child)].parent = newParent;
+  std::vector<NodeIndex> map;
+  state.scene.hierarchy = rebuildParentsFirst(nodes, map);
+  if (state.selected >= 0 && state.selected < static_cast<NodeIndex>(map.size()))
+    state.selected = map[static_cast<std::size_t>(state.selected)];
+  if (state.policyObject) state.policyObject->reset();  // per-index state no longer matches
+  if (state.comparePolicyObject) state.comparePolicyObject->reset();
+  state.dirty = true;
+  return {};
+}
+
+std::string renameNode(AppState& state, NodeIndex index, const std::string& name) {
+  Hierarchy& h = state.scene.hierarchy;
+  if (index < 0 || index >= h.size()) return "no such node";
+  if (name.empty()) return "a node name cannot be empty";
+  if (auto other = h.find(name); other && *other != index) return "there is already a node named \"" + name + "\"";
+  h[index].name = name;
+  state.dirty = true;
+  return {};
+}
+
+}  // namespace skewlab::gui

@@ -1,0 +1,146 @@
+#pragma once
+// app_state: everything the interactive app knows between frames, as plain data, plus the edits
+// the panels make to the scene (add / delete / reparent / rename keep the hierarchy's invariants).
+// It does: hold the scene, selection, policy choice, lesson state and the per-frame core results
+// (world matrices from core policies). It does NOT draw, read input or talk to GL.
+#include <skewlab/decompose/affine.hpp>
+#include <skewlab/policy.hpp>
+#include <skewlab/scene.hpp>
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace skewlab::gui {
+
+/// Which lesson the central view shows. `scene` is the plain hierarchy view.
+enum class Lesson { scene, factorChain, polar, snuggle };
+std::string_view lessonName(Lesson lesson);  // "scene", "factor-chain", "polar", "snuggle"
+std::optional<Lesson> parseLesson(std::string_view name);
+
+/// The factor-chain lesson: t runs over [0, kFactorChainSteps]; integer t is a keyframe.
+struct FactorChainState {
+  float t = 0.0f;
+  bool playing = false;
+  float stepsPerSecond = 0.5f;
+};
+
+struct PolarState {
+  int step = 0;  // iterate index shown (clamped per method)
+};
+
+struct SnuggleState {
+  bool previousFrameReference = false;  // false: snuggle towards I (Shoemake)
+  std::optional<Mat3<float>> previousU;  // the last frame's chosen U (for the temporal variant)
+};
+
+/// A request the panels make and the host (window or headless loop) carries out after the frame.
+struct HostRequests {
+  bool screenshot = false;  // write a PNG of the framebuffer
+  bool quit = false;
+};
+
+/// Panel-local editing state that must survive between frames (ImGui is immediate mode).
+struct PanelScratch {
+  // The Euler angles shown for the selected node, kept while the quaternion is unchanged so
+  // that dragging one angle does not make the others jump (Euler round trips are not unique).
+  NodeIndex eulerNode = kNoParent;
+  Quat<float> eulerQuat{1.0f, 0.0f, 0.0f, 0.0f};
+  Vec3<float> eulerDeg{0.0f};
+  std::string renameBuffer;
+  std::string pathBuffer;
+  bool openPopupRequested = false;     // show the "Open scene" path field
+  bool saveAsPopupRequested = false;   // show the "Save scene as" path field
+  bool discardPopupRequested = false;  // ask about unsaved changes first
+  bool renamePopupRequested = false;
+  std::string pendingPreset;  // preset to load once the unsaved-changes question is answered
+  bool pendingOpen = false;   // open the path popup once answered
+};
+
+/// Core results for the selected node, recomputed every frame by evaluate().
+struct LessonResults {
+  bool valid = false;
+  AffineDecomposition<float> decomposition{};  // of the selected node's world matrix
+  PolarResult<float> polarPlain;               // Newton, keepIterates
+  PolarResult<float> polarScaled;              // scaled Newton, keepIterates
+  AffineDecomposition<float> snuggled{};       // snuggle towards I or the previous frame's U
+  Mat4<float> shearFree{1.0f};                 // recomposeShearFree(snuggled)
+};
+
+struct AppState {
+  // ---- The document.
+  Scene scene;
+  std::filesystem::path scenePath;  // empty: not saved yet (a preset)
+  bool dirty = false;
+
+  // ---- Selection and views.
+  NodeIndex selected = 0;
+  std::string policy;         // a core::policyCatalog() name
+  std::string comparePolicy;  // the second policy (split view / ghost)
+  bool splitView = false;
+  bool ghostOverlay = true;
+  Lesson lesson = Lesson::scene;
+  bool lessonTabRequested = true;  // select the lesson's tab on the next frame (startup, hotkeys)
+  bool rowVectorView = false;      // Matrices panel: show transposes (the source text's convention)
+  bool lockUniformScale = false;
+  bool showHelp = false;
+
+  FactorChainState chain;
+  PolarState polar;
+  SnuggleState snuggle;
+
+  // ---- Messages.
+  std::string status;      // one line at the bottom ("saved scene.json", "screenshot: /path")
+  std::string errorPopup;  // non-empty: the error modal is open with this text
+  std::filesystem::path screenshotDirectory = ".";
+  HostRequests requests;
+
+  PanelScratch scratch;
+  Scene originalScene;  // as loaded: what R (reset node) goes back to
+
+  // ---- Core results of this frame (refreshed by evaluate()).
+  LessonResults lessons;
+  std::unique_ptr<InheritancePolicy<float>> policyObject;
+  std::unique_ptr<InheritancePolicy<float>> comparePolicyObject;
+  WorldMatrices<float> world;
+  WorldMatrices<float> compareWorld;
+
+  // ---- Script support: where named widgets were last drawn (framebuffer pixels, centre).
+  std::map<std::string, std::pair<float, float>, std::less<>> widgetCentres;
+
+  double elapsedSeconds = 0.0;
+  long long frameIndex = 0;
+};
+
+/// A state showing `scene` with the first catalogue policy, the second as comparison.
+AppState makeInitialState(Scene scene);
+
+/// Re-evaluates world matrices under both policies (core does the math). Call once per frame
+/// after the edits; recreates policy objects when their names changed.
+void evaluate(AppState& state);
+
+/// Selects catalogue policy `index` (0-based). False if out of range.
+bool selectPolicyByIndex(AppState& state, std::size_t index);
+
+/// Replaces the document (selection and lesson state reset; policies kept).
+void replaceScene(AppState& state, Scene scene, std::filesystem::path path);
+
+// ---- Hierarchy edits. Each returns an empty string on success, else one line saying why not.
+
+/// Adds a child of `parent` (kNoParent: a root) named "node N"; selects it.
+std::string addChildNode(AppState& state, NodeIndex parent);
+/// Deletes node `index` and its whole subtree.
+std::string deleteNode(AppState& state, NodeIndex index);
+/// Makes `newParent` (kNoParent: root) the parent of `child`, keeping the local transform, and
+/// re-sorts the flat array so parents stay before children. Rejects cycles.
+std::string reparentNode(AppState& state, NodeIndex child, NodeIndex newParent);
+/// Renames a node (names stay unique and non-empty).
+std::string renameNode(AppState& state, NodeIndex index, const std::string& name);
+
+/// True if `ancestor` is `node` or one of its ancestors.
+bool isAncestorOrSelf(const Hierarchy& h, NodeIndex ancestor, NodeIndex node);
+
+}  // namespace skewlab::gui

@@ -1,0 +1,80 @@
+// headless_app: `skewlab app --frames N`: the same per-frame UI as the window, rendered into a
+// 4x MSAA offscreen target on an OSMesa context (app/headless owns OSMesa), input replayed from a
+// script, the last frame written as PNG. It does NOT open windows or read real devices.
+#include "gui/app_host.hpp"
+#include "gui/frame_loop.hpp"
+
+#include "headless/osmesa_context.hpp"
+#include "headless/png_writer.hpp"
+#include "render/imgui_layer.hpp"
+#include "render/offscreen_target.hpp"
+#include "render/palette.hpp"
+#include "render/renderer.hpp"
+
+#include <imgui.h>
+
+namespace skewlab::gui {
+
+HostResult runHeadless(AppState& state, const AppOptions& options) {
+  headless::OsMesaContextResult context = headless::OsMesaContext::create();
+  if (!context.context) return {1, context.error};
+  const render::GetProcFn getProc = headless::OsMesaContext::getProc();
+  HostResult result;
+  {
+    render::RendererCreateResult renderer = render::Renderer::create(getProc);
+    if (!renderer.renderer) return {1, renderer.error};
+    const render::GlFunctions& gl = renderer.renderer->gl();
+    if (std::string e = render::validateFramebufferSize(gl, options.width, options.height); !e.empty()) return {1, e};
+    render::ImGuiLayerOptions layerOptions;
+    layerOptions.quiet = true;
+    render::ImGuiLayerCreateResult layer = render::ImGuiLayer::create(getProc, layerOptions);
+    if (!layer.layer) return {1, layer.error};
+    render::OffscreenTargetResult target = render::OffscreenTarget::create(gl, options.width, options.height, 4);
+    if (!target.target) return {1, target.error};
+    // Headless runs never read or write imgui.ini (the layer leaves IniFilename unset): the same
+    // script gives the same pixels on every machine.
+    useGlfwKeyCodesInImGui();
+    applyAppStyle(static_cast<float>(options.height) / 720.0f);
+
+    const auto frame = [&](float dt) {
+      target.target->bind();
+      const glm::vec4 bg = render::palette::kBackground;
+      gl.ClearColor(bg.r, bg.g, bg.b, 1.0f);
+      gl.Clear(render::gl::COLOR_BUFFER_BIT);
+      const render::OverlayFonts& fonts = layer.layer->beginFrame(options.width, options.height);
+      drawAppFrame(state, *renderer.renderer, fonts, options.width, options.height, dt);
+      layer.layer->endFrame();
+    };
+    // A warm-up frame: it builds the font atlas and lays out every window once, so frame 0 of the
+    // script already sees the widgets where the screenshot shows them.
+    frame(0.0f);
+    std::string scriptError;
+    for (int i = 0; i < options.frames && result.error.empty(); ++i) {
+      if (options.script) applyScriptFrame(*options.script, i, state.widgetCentres, scriptError);
+      frame(1.0f / 60.0f);
+      if (state.requests.screenshot) {
+        state.requests.screenshot = false;
+        const std::filesystem::path path = nextScreenshotPath(state.screenshotDirectory);
+        const headless::PngWriteResult written = headless::writePng(path, target.target->read());
+        state.status = written ? "screenshot: " + std::filesystem::absolute(path).string() : written.error;
+      }
+      if (state.requests.quit) break;
+    }
+    if (!scriptError.empty()) result = {1, scriptError};
+    if (result.error.empty() && !options.screenshot.empty()) {
+      const headless::PngWriteResult written = headless::writePng(options.screenshot, target.target->read());
+      if (!written) result = {1, written.error};
+    }
+    if (result.error.empty() && !options.dumpState.empty()) {
+      if (std::string e = writeStateDump(state, options.dumpState); !e.empty()) result = {1, e};
+    }
+    // GL objects go before the context, with it current.
+    context.context->makeCurrent();
+    target.target.reset();
+    layer.layer.reset();
+    renderer.renderer.reset();
+  }
+  return result;
+}
+
+}  // namespace skewlab::gui

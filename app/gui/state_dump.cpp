@@ -1,0 +1,38 @@
+// state_dump: the app's state after the last frame as JSON, for tests and scripted checks.
+// Every number is core's: the scene as core serialises it, world matrices from the policy.
+// It does NOT evaluate anything itself (the caller's state holds this frame's results).
+#include "gui/app_host.hpp"
+
+#include <skewlab/io/atomic_write.hpp>
+#include <skewlab/io/scene_file.hpp>
+
+#include <nlohmann/json.hpp>
+
+namespace skewlab::gui {
+
+std::string writeStateDump(const AppState& state, const std::filesystem::path& path) {
+  nlohmann::ordered_json j;
+  j["format"] = "skewlab-app-state";
+  j["scene"] = nlohmann::ordered_json::parse(serializeScene(state.scene));
+  j["policy"] = state.policy;
+  j["comparePolicy"] = state.comparePolicy;
+  j["splitView"] = state.splitView;
+  j["lesson"] = std::string(lessonName(state.lesson));
+  const Hierarchy& h = state.scene.hierarchy;
+  j["selected"] = state.selected >= 0 && state.selected < h.size() ? nlohmann::ordered_json(h[state.selected].name)
+                                                                  : nlohmann::ordered_json(nullptr);
+  j["dirty"] = state.dirty;
+  j["factorChainT"] = state.chain.t;
+  nlohmann::ordered_json world = nlohmann::ordered_json::object();
+  for (NodeIndex i = 0; i < h.size() && static_cast<std::size_t>(i) < state.world.world.size(); ++i) {
+    const Mat4<float>& m = state.world.world[static_cast<std::size_t>(i)];
+    nlohmann::ordered_json columns = nlohmann::ordered_json::array();  // column-major, like the matrix
+    for (int c = 0; c < 4; ++c) columns.push_back({m[c][0], m[c][1], m[c][2], m[c][3]});
+    world[h[i].name] = columns;
+  }
+  j["world"] = world;
+  j["status"] = state.status;
+  return writeFileAtomically(path, j.dump(2) + "\n").error;
+}
+
+}  // namespace skewlab::gui

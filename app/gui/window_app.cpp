@@ -1,0 +1,178 @@
+// window_app: `skewlab app` in a GLFW window: OpenGL 3.3 core, 4x MSAA, resizable, vsync, hi-DPI
+// aware (everything is laid out in framebuffer pixels; mouse positions are scaled to match).
+// GL entry points come from glfwGetProcAddress through the project's loader (render/gl_loader);
+// ImGui's GLFW backend (in libimgui.a) feeds input; the OpenGL3 backend is the project's copy.
+// It does NOT draw any panel itself (frame_loop.cpp) and does NOT link libGL directly.
+#include "gui/app_host.hpp"
+#include "gui/frame_loop.hpp"
+
+#include "headless/png_writer.hpp"
+#include "render/imgui_layer.hpp"
+#include "render/palette.hpp"
+#include "render/renderer.hpp"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace skewlab::gui {
+
+namespace {
+
+std::string g_glfwError;  // GLFW reports errors through a callback; keep the last line
+
+void onGlfwError(int code, const char* description) {
+  g_glfwError = "GLFW error " + std::to_string(code) + ": " + (description ? description : "?");
+}
+
+/// The framebuffer as an image (rows top-down), read back through the shared GL table.
+render::RgbaImage readFramebuffer(const render::GlFunctions& gl, int width, int height) {
+  render::RgbaImage image;
+  image.width = width;
+  image.height = height;
+  image.pixels.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+  std::vector<std::uint8_t> rows(image.pixels.size());
+  gl.PixelStorei(render::gl::PACK_ALIGNMENT, 1);
+  gl.ReadPixels(0, 0, width, height, render::gl::RGBA, render::gl::UNSIGNED_BYTE, rows.data());
+  const std::size_t stride = static_cast<std::size_t>(width) * 4;
+  for (int y = 0; y < height; ++y)
+    std::copy_n(rows.data() + static_cast<std::size_t>(height - 1 - y) * stride, stride,
+                image.pixels.data() + static_cast<std::size_t>(y) * stride);
+  return image;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(std::clamp(p * static_cast<double>(v.size() - 1) + 0.5, 0.0,
+                                                     static_cast<double>(v.size() - 1)));
+  return v[i];
+}
+
+}  // namespace
+
+HostResult runWindowed(AppState& state, const AppOptions& options) {
+  glfwSetErrorCallback(onGlfwError);
+  if (!glfwInit()) {
+    const char* display = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if ((display == nullptr || *display == '\0') && (wayland == nullptr || *wayland == '\0'))
+      return {1, "no display (DISPLAY is not set): the window cannot open; for images use 'skewlab render' "
+                 "or 'skewlab app --frames N --screenshot FILE.png'"};
+    return {1, "cannot initialise GLFW (" + g_glfwError + "); for images use 'skewlab app --frames N --screenshot FILE.png'"};
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_SAMPLES, 4);
+  glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+  glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // window size follows the monitor's content scale
+  GLFWwindow* window = glfwCreateWindow(options.width, options.height, "skewlab", nullptr, nullptr);
+  if (window == nullptr) {
+    glfwTerminate();
+    return {1, "cannot open an OpenGL 3.3 core window (" + g_glfwError + ")"};
+  }
+  glfwMakeContextCurrent(window);
+  const bool benchmark = options.benchmarkFrames > 0;
+  glfwSwapInterval(benchmark ? 0 : 1);  // vsync, except when measuring how fast a frame can be
+
+  HostResult result;
+  {
+    const render::GetProcFn getProc = glfwGetProcAddress;
+    render::RendererCreateResult renderer = render::Renderer::create(getProc);
+    render::ImGuiLayerCreateResult layer =
+        renderer.renderer ? render::ImGuiLayer::create(getProc) : render::ImGuiLayerCreateResult{};
+    if (!renderer.renderer || !layer.layer) {
+      glfwDestroyWindow(window);
+      glfwTerminate();
+      return {1, !renderer.renderer ? renderer.error : layer.error};
+    }
+    const render::GlFunctions& gl = renderer.renderer->gl();
+    // Window settings live in the user's config directory, never the working directory.
+    static std::string iniPath;
+    iniPath = imguiIniPath();
+    ImGui::GetIO().IniFilename = iniPath.empty() ? nullptr : iniPath.c_str();
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+
+    int fbW = 0, fbH = 0, styleHeight = 0;
+    glfwGetFramebufferSize(window, &fbW, &fbH);
+    // Warm-up: build the font atlas before the GLFW backend's first frame (it checks the atlas).
+    layer.layer->beginFrame(std::max(fbW, 1), std::max(fbH, 1));
+    ImGui::EndFrame();
+
+    std::vector<double> frameMs;
+    auto last = std::chrono::steady_clock::now();
+    const int benchmarkWarmup = 10;
+    for (int frame = 0; !glfwWindowShouldClose(window) && !state.requests.quit; ++frame) {
+      glfwPollEvents();
+      glfwGetFramebufferSize(window, &fbW, &fbH);
+      int winW = 0, winH = 0;
+      glfwGetWindowSize(window, &winW, &winH);
+      if (fbW <= 0 || fbH <= 0) {  // minimised
+        glfwWaitEvents();
+        continue;
+      }
+      if (fbH != styleHeight) {
+        applyAppStyle(static_cast<float>(fbH) / 720.0f);
+        styleHeight = fbH;
+      }
+      const auto now = std::chrono::steady_clock::now();
+      const float dt = std::min(0.1f, std::chrono::duration<float>(now - last).count());
+      if (benchmark && frame > benchmarkWarmup)
+        frameMs.push_back(std::chrono::duration<double, std::milli>(now - last).count());
+      last = now;
+
+      ImGui_ImplGlfw_NewFrame();
+      // The backend reports the mouse in window coordinates; the UI is laid out in framebuffer
+      // pixels (sharp text on hi-DPI screens), so scale the pointer to match.
+      ImGuiIO& io = ImGui::GetIO();
+      if (winW > 0 && winH > 0 && io.MousePos.x > -1e30f)
+        io.MousePos = ImVec2(io.MousePos.x * static_cast<float>(fbW) / static_cast<float>(winW),
+                             io.MousePos.y * static_cast<float>(fbH) / static_cast<float>(winH));
+      gl.BindFramebuffer(render::gl::FRAMEBUFFER, 0);
+      gl.Viewport(0, 0, fbW, fbH);
+      const glm::vec4 bg = render::palette::kBackground;
+      gl.ClearColor(bg.r, bg.g, bg.b, 1.0f);
+      gl.Clear(render::gl::COLOR_BUFFER_BIT);
+      const render::OverlayFonts& fonts = layer.layer->beginFrame(fbW, fbH);
+      drawAppFrame(state, *renderer.renderer, fonts, fbW, fbH, benchmark ? 1.0f / 60.0f : dt);
+      layer.layer->endFrame();
+
+      const bool smokeDone = options.exitAfterFrames > 0 && frame + 1 >= options.exitAfterFrames;
+      if (state.requests.screenshot || (smokeDone && !options.screenshotAfterFrames.empty())) {
+        const std::filesystem::path path = state.requests.screenshot ? nextScreenshotPath(state.screenshotDirectory)
+                                                                     : options.screenshotAfterFrames;
+        state.requests.screenshot = false;
+        const headless::PngWriteResult written = headless::writePng(path, readFramebuffer(gl, fbW, fbH));
+        state.status = written ? "screenshot: " + std::filesystem::absolute(path).string() : written.error;
+        if (!written && smokeDone) result = {1, written.error};
+      }
+      glfwSwapBuffers(window);
+      if (smokeDone) break;
+      if (benchmark && static_cast<int>(frameMs.size()) >= options.benchmarkFrames) break;
+    }
+    if (benchmark) {
+      const double median = percentile(frameMs, 0.5), p99 = percentile(frameMs, 0.99);
+      std::printf("frames %zu  size %dx%d  median %.2f ms (%.0f fps)  p99 %.2f ms\n", frameMs.size(), fbW, fbH, median,
+                  median > 0 ? 1000.0 / median : 0.0, p99);
+    }
+    if (result.error.empty() && !options.dumpState.empty())
+      if (std::string e = writeStateDump(state, options.dumpState); !e.empty()) result = {1, e};
+    ImGui_ImplGlfw_Shutdown();
+    layer.layer.reset();
+    renderer.renderer.reset();
+  }
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return result;
+}
+
+}  // namespace skewlab::gui

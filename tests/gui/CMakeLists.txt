@@ -1,0 +1,28 @@
+# GUI tests: `skewlab app` driven by input scripts in the headless path, a golden screenshot of the
+# whole UI, and an Xvfb smoke test of the real GLFW window.
+#   label gui    : state checks (the dumped scene / policy after scripted input), error exits, Xvfb
+#   label render : the full-UI golden image (screenshots/app-abc.png)
+# They drive skewlab_gui_dev, which is `skewlab app` as its own executable (same code, same flags).
+set(SKEWLAB_APP_EXE $<TARGET_FILE:skewlab_gui_dev>)
+
+add_executable(skewlab_gui_image_compare image_compare.cpp)
+target_link_libraries(skewlab_gui_image_compare PRIVATE skewlab_headless)
+skewlab_warnings(skewlab_gui_image_compare)
+
+set(GUI_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+function(skewlab_gui_test name label)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DAPP=${SKEWLAB_APP_EXE} -DCOMPARE=$<TARGET_FILE:skewlab_gui_image_compare>
+            -DCASE=${name} -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data -DWORK=${GUI_WORK}
+            -DSCREENSHOTS=${PROJECT_SOURCE_DIR}/screenshots -P ${CMAKE_CURRENT_SOURCE_DIR}/app_checks.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS ${label} SKIP_RETURN_CODE 77)
+endfunction()
+
+skewlab_gui_test(gui.drag_rotation_slider_changes_world gui)
+skewlab_gui_test(gui.policy_keys_switch_policy gui)
+skewlab_gui_test(gui.hierarchy_reparent_by_drag_and_drop gui)
+skewlab_gui_test(gui.bad_scene_file_exits_1 gui)
+skewlab_gui_test(gui.bad_script_exits_1 gui)
+skewlab_gui_test(gui.usage_errors_exit_2 gui)
+skewlab_gui_test(gui.xvfb_window_smoke gui)
+skewlab_gui_test(render.app_abc_golden render)
