@@ -12,6 +12,8 @@ SKEWLAB_PACKAGES=(
   libglm-dev nlohmann-json3-dev doctest-dev
   libosmesa6-dev libglfw3-dev libimgui-dev libstb-dev fonts-dejavu-core
   xvfb xauth
+  libbenchmark-dev libeigen3-dev gnuplot-nox jq
+  clang libclang-rt-14-dev
 )
 
 skewlab_install_packages() {
@@ -44,7 +46,9 @@ skewlab_install_packages() {
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 }
 
+# skewlab_build [PRESET]: configure and build one CMakePresets.json preset (default: release).
 skewlab_build() {
-  cmake --preset "$SKEWLAB_PRESET" -S "$SKEWLAB_ROOT" >/dev/null
-  cmake --build "$SKEWLAB_BUILD_DIR" -j "$(nproc)"
+  local preset="${1:-$SKEWLAB_PRESET}"
+  (cd "$SKEWLAB_ROOT" && cmake --preset "$preset" >/dev/null)
+  cmake --build "$SKEWLAB_ROOT/build/$preset" -j "$(nproc)"
 }

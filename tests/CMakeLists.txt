@@ -24,10 +24,17 @@ endif()
 # skewlab::core is usable from another CMake project after `cmake --install`.
 add_test(NAME "install: find_package(skewlab) from a consumer project"
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINK_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 set_tests_properties("install: find_package(skewlab) from a consumer project" PROPERTIES LABELS install)
 
 # Benchmarks (tests/bench): built in Release when Google Benchmark and Eigen3 are found; never a CTest test.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
+endif()
+
+# libFuzzer targets (tests/fuzz): clang only, off by default; see tests/fuzz/CMakeLists.txt.
+option(SKEWLAB_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang and libclang-rt)" OFF)
+if(SKEWLAB_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -4,6 +4,7 @@
 #include "render/describe_scene.hpp"
 
 #include <skewlab/policy.hpp>
+#include <skewlab/scene.hpp>
 #include <skewlab/transform.hpp>
 
 #include <cmath>
@@ -12,13 +13,8 @@
 namespace skewlab::headless {
 
 Hierarchy makeAbcHierarchy(float rotationBDeg) {
-  const auto trs = [](Vec3<float> position, float rotationZDeg, Vec3<float> scale) {
-    return Transform{position, quatFromEulerXYZ(Vec3<float>(0.0f, 0.0f, radians(rotationZDeg))), scale};
-  };
-  Hierarchy h;
-  h.add("A", "", trs({0, 0, 0}, 0.0f, {2, 1, 1}), Shape{1.0f, 1.0f});
-  h.add("B", "A", trs({2, 2, 0}, rotationBDeg, {1, 1, 1}), Shape{1.5f, 1.0f});
-  h.add("C", "", trs({0, 0, 0}, 0.0f, {1, 1, 1}), Shape{0.5f, 0.5f});
+  Hierarchy h = makePreset("abc")->hierarchy;  // the lesson scene is core's preset, not a copy of it
+  h[*h.find("B")].local.rotation = quatFromEulerXYZ(Vec3<float>(0.0f, 0.0f, radians(rotationBDeg)));
   return h;
 }
 

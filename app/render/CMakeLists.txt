@@ -30,6 +30,10 @@ target_include_directories(skewlab_imgui_opengl3 PRIVATE ${CMAKE_CURRENT_SOURCE_
 target_include_directories(skewlab_imgui_opengl3 SYSTEM PRIVATE ${SKEWLAB_IMGUI_BACKENDS_INCLUDE})
 target_link_libraries(skewlab_imgui_opengl3 PRIVATE PkgConfig::IMGUI)
 target_compile_options(skewlab_imgui_opengl3 PRIVATE -w)  # third-party source: not our warnings
+# ImGui 1.86's gl3w union declares ptr[53] beside a 54-pointer struct, and load_procs fills 54 slots
+# through ptr[]: the last write stays inside the union but is out of ptr's bounds, which UBSan
+# (preset asan) reports. The storage is valid, so bounds checking is off for this one third-party file.
+target_compile_options(skewlab_imgui_opengl3 PRIVATE -fno-sanitize=bounds)
 set_target_properties(skewlab_imgui_opengl3 PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Shaders: shaders/*.vert|frag -> one generated .cpp of raw strings, rebuilt when a shader changes.

@@ -25,4 +25,8 @@ skewlab_gui_test(gui.bad_scene_file_exits_1 gui)
 skewlab_gui_test(gui.bad_script_exits_1 gui)
 skewlab_gui_test(gui.usage_errors_exit_2 gui)
 skewlab_gui_test(gui.xvfb_window_smoke gui)
+# Under the asan preset, the windowed run goes through Xvfb's GLX and Mesa's llvmpipe JIT, whose
+# allocations LeakSanitizer cannot attribute (frames in JIT code, no module to suppress). Leak
+# checking covers the headless app and `skewlab render`; this one test keeps ASan/UBSan, not LSan.
+set_tests_properties(gui.xvfb_window_smoke PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 skewlab_gui_test(render.app_abc_golden render)
