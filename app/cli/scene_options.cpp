@@ -5,7 +5,9 @@
 #include <skewlab/io/scene_file.hpp>
 #include <skewlab/policy.hpp>
 
+#include <cmath>
 #include <filesystem>
+#include <limits>
 
 namespace skewlab::cli {
 
@@ -82,7 +84,7 @@ void setParameter(Scene& scene, const ParameterRef& ref, const std::vector<doubl
     }
   };
   for (double v : values)
-    if (std::abs(v) > double(std::numeric_limits<float>::max()))
+    if (!std::isfinite(v) || std::abs(v) > double(std::numeric_limits<float>::max()))
       throw UsageError(ref.text() + ": " + std::to_string(v) + " does not fit a float");
   if (ref.field == "position") {
     float p[3] = {node.local.position.x, node.local.position.y, node.local.position.z};
@@ -127,6 +129,10 @@ SweepSpec parseSweep(std::string_view text, const Scene& scene) {
   if (range.size() != 3) throw UsageError("--sweep \"" + std::string(text) + "\": expected FROM:TO:STEPS");
   sweep.from = parseNumber(range[0], "--sweep FROM");
   sweep.to = parseNumber(range[1], "--sweep TO");
+  // Every step's value must be a float; checking the ends also keeps TO - FROM finite.
+  for (double v : {sweep.from, sweep.to})
+    if (std::abs(v) > double(std::numeric_limits<float>::max()))
+      throw UsageError("--sweep " + sweep.parameter.text() + ": " + std::to_string(v) + " does not fit a float");
   sweep.steps = static_cast<int>(parseInteger(range[2], "--sweep STEPS", 1, 100000));
   return sweep;
 }

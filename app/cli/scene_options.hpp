@@ -35,7 +35,7 @@ void setParameter(Scene& scene, const ParameterRef& ref, const std::vector<doubl
 /// Applies one --set assignment "NODE.FIELD[.COMPONENT]=VALUE[,VALUE...]". Throws UsageError.
 void applySet(Scene& scene, std::string_view assignment);
 
-/// --sweep NODE.FIELD.COMPONENT=FROM:TO:STEPS: STEPS >= 2 values from FROM to TO inclusive.
+/// --sweep NODE.FIELD.COMPONENT=FROM:TO:STEPS: STEPS values from FROM to TO inclusive (STEPS = 1: FROM).
 struct SweepSpec {
   ParameterRef parameter;
   double from = 0;

@@ -40,6 +40,7 @@ std::string appCommandHelp() {
        "                          frame 5 mouse \"Inspector/rotation z\" 60 0\n"
        "                          frame 6 up left\n"
        "                          frame 8 key 2          (also: key s ctrl, text \"B2\", wheel -1)\n"
+       "                          frame 9 quit           (the window's close button)\n"
        "  --dump-state FILE     JSON of scene, policy, selection and world matrices after the last frame\n"
        "  --window-frames N     window: close after N frames (with --screenshot: save the last one)\n"
        "  --benchmark-frames N  window: no vsync, time N frames, print median and 99th percentile\n\n"

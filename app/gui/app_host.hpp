@@ -1,6 +1,7 @@
 #pragma once
 // app_host: the two hosts of the per-frame UI (frame_loop.hpp) and what they share.
-//   runWindowed: a GLFW window, GL 3.3 core, 4x MSAA, vsync, hi-DPI through the framebuffer size.
+//   runWindowed: a GLFW window, GL 3.3 core, vsync, hi-DPI through the framebuffer size; only the
+//                central view is 4x MSAA (Renderer::beginView), in both hosts.
 //   runHeadless: N frames in the OSMesa path (app/headless), input from a script, last frame -> PNG.
 // They do NOT parse arguments (app_command.cpp) and draw nothing themselves (frame_loop.cpp).
 #include "gui/app_state.hpp"

@@ -43,11 +43,35 @@ void evaluateOne(const Hierarchy& h, const std::string& name, std::unique_ptr<In
   out.world.assign(static_cast<std::size_t>(h.size()), Mat4<float>(1.0f));
   if (object) object->evaluateInto(h, out.world);
 }
+
+EvaluatedInputs inputsOf(const AppState& state) {
+  EvaluatedInputs in;
+  in.valid = true;
+  for (const Hierarchy::Node& n : state.scene.hierarchy.nodes()) in.nodes.emplace_back(n.parent, n.local);
+  in.policy = state.policy;
+  in.comparePolicy = state.comparePolicy;
+  in.selected = state.selected;
+  in.previousFrameReference = state.snuggle.previousFrameReference;
+  return in;
+}
+
+bool sameInputs(const EvaluatedInputs& a, const EvaluatedInputs& b) {
+  const auto sameNode = [](const std::pair<NodeIndex, Transform>& x, const std::pair<NodeIndex, Transform>& y) {
+    return x.first == y.first && x.second.position == y.second.position && x.second.rotation == y.second.rotation &&
+           x.second.scale == y.second.scale;
+  };
+  return a.valid && b.valid && a.policy == b.policy && a.comparePolicy == b.comparePolicy && a.selected == b.selected &&
+         a.previousFrameReference == b.previousFrameReference &&
+         std::equal(a.nodes.begin(), a.nodes.end(), b.nodes.begin(), b.nodes.end(), sameNode);
+}
 }  // namespace
 
 void evaluate(AppState& state) {
   const Hierarchy& h = state.scene.hierarchy;
   if (state.selected >= h.size()) state.selected = h.empty() ? kNoParent : h.size() - 1;
+  EvaluatedInputs inputs = inputsOf(state);
+  if (sameInputs(inputs, state.evaluated)) return;
+  state.evaluated = std::move(inputs);
   evaluateOne(h, state.policy, state.policyObject, state.world);
   evaluateOne(h, state.comparePolicy, state.comparePolicyObject, state.compareWorld);
 
@@ -60,11 +84,13 @@ void evaluate(AppState& state) {
   l.polarPlain = polarDecompose(linearPart(m), plain);
   l.polarScaled = polarDecompose(linearPart(m), scaled);
   AffineOptions options;
-  if (state.snuggle.previousFrameReference && state.snuggle.previousU)
-    options.snuggleReference = Mat3<double>(*state.snuggle.previousU);
+  SnuggleState& sn = state.snuggle;
+  if (sn.previousUNode != state.selected) sn.previousU.reset();  // a new selection starts from I
+  if (sn.previousFrameReference && sn.previousU) options.snuggleReference = Mat3<double>(*sn.previousU);
   l.snuggled = affineDecompose(m, options);
   l.shearFree = recomposeShearFree(l.snuggled);
-  state.snuggle.previousU = l.snuggled.U;
+  sn.previousU = l.snuggled.U;
+  sn.previousUNode = state.selected;
 }
 
 bool selectPolicyByIndex(AppState& state, std::size_t index) {
@@ -86,6 +112,7 @@ void replaceScene(AppState& state, Scene scene, std::filesystem::path path) {
   state.snuggle.previousU.reset();
   if (state.policyObject) state.policyObject->reset();
   if (state.comparePolicyObject) state.comparePolicyObject->reset();
+  state.evaluated.valid = false;  // the policies forgot their state: evaluate afresh
 }
 
 bool isAncestorOrSelf(const Hierarchy& h, NodeIndex ancestor, NodeIndex node) {
@@ -156,6 +183,10 @@ std::string deleteNode(AppState& state, NodeIndex index) {
   std::vector<NodeIndex> map;
   state.scene.hierarchy = rebuildParentsFirst(kept, map);
   state.selected = state.scene.hierarchy.empty() ? kNoParent : 0;
+  if (state.policyObject) state.policyObject->reset();  // per-index state no longer matches
+  if (state.comparePolicyObject) state.comparePolicyObject->reset();
+  state.evaluated.valid = false;
+  state.snuggle.previousU.reset();
   state.dirty = true;
   return {};
 }
@@ -176,6 +207,8 @@ std::string reparentNode(AppState& state, NodeIndex child, NodeIndex newParent) 
     state.selected = map[static_cast<std::size_t>(state.selected)];
   if (state.policyObject) state.policyObject->reset();  // per-index state no longer matches
   if (state.comparePolicyObject) state.comparePolicyObject->reset();
+  state.evaluated.valid = false;
+  state.snuggle.previousU.reset();
   state.dirty = true;
   return {};
 }

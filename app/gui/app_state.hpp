@@ -35,6 +35,7 @@ struct PolarState {
 struct SnuggleState {
   bool previousFrameReference = false;  // false: snuggle towards I (Shoemake)
   std::optional<Mat3<float>> previousU;  // the last frame's chosen U (for the temporal variant)
+  NodeIndex previousUNode = kNoParent;   // whose U that is: another node's U is no reference
 };
 
 /// A request the panels make and the host (window or headless loop) carries out after the frame.
@@ -56,11 +57,22 @@ struct PanelScratch {
   bool saveAsPopupRequested = false;   // show the "Save scene as" path field
   bool discardPopupRequested = false;  // ask about unsaved changes first
   bool renamePopupRequested = false;
-  std::string pendingPreset;  // preset to load once the unsaved-changes question is answered
-  bool pendingOpen = false;   // open the path popup once answered
+  // What waits for the unsaved-changes question ("Save first" may go through "Save scene as").
+  enum class Pending { none, preset, open, quit } pending = Pending::none;
+  std::string pendingPreset;  // Pending::preset: its name
 };
 
-/// Core results for the selected node, recomputed every frame by evaluate().
+/// What evaluate() last computed from. Equal inputs give equal core results, so evaluate() skips
+/// the work when nothing changed (a playing lesson re-evaluates nothing, only interpolates).
+struct EvaluatedInputs {
+  bool valid = false;
+  std::vector<std::pair<NodeIndex, Transform>> nodes;  // parent and local transform of each node
+  std::string policy, comparePolicy;
+  NodeIndex selected = kNoParent;
+  bool previousFrameReference = false;
+};
+
+/// Core results for the selected node, refreshed by evaluate() whenever its inputs changed.
 struct LessonResults {
   bool valid = false;
   AffineDecomposition<float> decomposition{};  // of the selected node's world matrix
@@ -95,13 +107,15 @@ struct AppState {
   // ---- Messages.
   std::string status;      // one line at the bottom ("saved scene.json", "screenshot: /path")
   std::string errorPopup;  // non-empty: the error modal is open with this text
+  std::string shownPopup;  // the modal shown this frame ("Unsaved changes", ...), for --dump-state
   std::filesystem::path screenshotDirectory = ".";
   HostRequests requests;
 
   PanelScratch scratch;
   Scene originalScene;  // as loaded: what R (reset node) goes back to
 
-  // ---- Core results of this frame (refreshed by evaluate()).
+  // ---- Core results of this frame (refreshed by evaluate() when `evaluated` no longer matches).
+  EvaluatedInputs evaluated;
   LessonResults lessons;
   std::unique_ptr<InheritancePolicy<float>> policyObject;
   std::unique_ptr<InheritancePolicy<float>> comparePolicyObject;
@@ -118,8 +132,9 @@ struct AppState {
 /// A state showing `scene` with the first catalogue policy, the second as comparison.
 AppState makeInitialState(Scene scene);
 
-/// Re-evaluates world matrices under both policies (core does the math). Call once per frame
-/// after the edits; recreates policy objects when their names changed.
+/// Brings the world matrices under both policies and the selected node's lesson results up to
+/// date (core does the math). Cheap when nothing changed since the last call; call it after edits.
+/// Recreates policy objects when their names changed.
 void evaluate(AppState& state);
 
 /// Selects catalogue policy `index` (0-based). False if out of range.

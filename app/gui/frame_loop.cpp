@@ -3,6 +3,7 @@
 #include "gui/frame_loop.hpp"
 
 #include "gui/factor_chain.hpp"
+#include "gui/number_format.hpp"
 #include "gui/panels.hpp"
 #include "render/camera.hpp"
 #include "render/describe_scene.hpp"
@@ -24,11 +25,7 @@ render::DrawNode drawNode(const std::string& name, const Mat4<float>& world, Sha
   return {name, world, shape, color, diagnoseBasis(world).angleXYDeg, ghost};
 }
 
-std::string number(const char* format, double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, format, std::abs(v) < 5e-5 ? 0.0 : v);
-  return buf;
-}
+std::string number(const char* format, double v) { return formatNumber(format, std::abs(v) < 5e-5 ? 0.0 : v); }
 
 const char* kDot = "  \xC2\xB7  ";
 
@@ -174,12 +171,17 @@ void drawAppFrame(AppState& state, render::Renderer& renderer, const render::Ove
   }
   const render::TextOverlay overlay{ImGui::GetBackgroundDrawList(), &fonts};
   const int count = static_cast<int>(panels.size());
+  // Only the central view is multisampled (4x, an offscreen target the size of the view); the
+  // framebuffer itself is single-sampled, so the ImGui panels cost a quarter of the fill.
+  renderer.beginView({viewX, viewY, viewW, viewH}, {width, height}, 4);
   for (int i = 0; i < count; ++i) {
     const int x0 = viewX + viewW * i / count, x1 = viewX + viewW * (i + 1) / count;
     renderer.drawFrame(panels[static_cast<std::size_t>(i)], {x0, viewY, x1 - x0, viewH}, {width, height}, overlay, shared);
-    if (i > 0)
-      overlay.drawList->AddLine(ImVec2(static_cast<float>(x0), top), ImVec2(static_cast<float>(x0), bottom),
-                                IM_COL32(160, 160, 160, 255), 2.0f * s);
+  }
+  renderer.endView();
+  for (int i = 1; i < count; ++i) {  // dividers between side-by-side panels
+    const float x = static_cast<float>(viewX + viewW * i / count);
+    overlay.drawList->AddLine(ImVec2(x, top), ImVec2(x, bottom), IM_COL32(160, 160, 160, 255), 2.0f * s);
   }
   ImGui::PopFont();
   ++state.frameIndex;

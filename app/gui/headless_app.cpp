@@ -1,8 +1,9 @@
-// headless_app: `skewlab app --frames N`: the same per-frame UI as the window, rendered into a
-// 4x MSAA offscreen target on an OSMesa context (app/headless owns OSMesa), input replayed from a
-// script, the last frame written as PNG. It does NOT open windows or read real devices.
+// headless_app: `skewlab app --frames N`: the same per-frame UI as the window, rendered into an
+// offscreen target on an OSMesa context (app/headless owns OSMesa; the central view is 4x MSAA, as
+// in the window), input replayed from a script, the last frame written as PNG. It does NOT open windows or read real devices.
 #include "gui/app_host.hpp"
 #include "gui/frame_loop.hpp"
+#include "gui/panels.hpp"
 
 #include "headless/osmesa_context.hpp"
 #include "headless/png_writer.hpp"
@@ -29,7 +30,9 @@ HostResult runHeadless(AppState& state, const AppOptions& options) {
     layerOptions.quiet = true;
     render::ImGuiLayerCreateResult layer = render::ImGuiLayer::create(getProc, layerOptions);
     if (!layer.layer) return {1, layer.error};
-    render::OffscreenTargetResult target = render::OffscreenTarget::create(gl, options.width, options.height, 4);
+    // Single-sampled, like the window's default framebuffer: the central view brings its own 4x
+    // target (Renderer::beginView), so headless frames are the window's pixels.
+    render::OffscreenTargetResult target = render::OffscreenTarget::create(gl, options.width, options.height, 1);
     if (!target.target) return {1, target.error};
     // Headless runs never read or write imgui.ini (the layer leaves IniFilename unset): the same
     // script gives the same pixels on every machine.
@@ -50,7 +53,8 @@ HostResult runHeadless(AppState& state, const AppOptions& options) {
     frame(0.0f);
     std::string scriptError;
     for (int i = 0; i < options.frames && result.error.empty(); ++i) {
-      if (options.script) applyScriptFrame(*options.script, i, state.widgetCentres, scriptError);
+      // A script's `quit` is the window's close button: the same request, the same question.
+      if (options.script && applyScriptFrame(*options.script, i, state.widgetCentres, scriptError)) requestQuit(state);
       frame(1.0f / 60.0f);
       if (state.requests.screenshot) {
         state.requests.screenshot = false;

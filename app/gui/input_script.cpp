@@ -167,13 +167,17 @@ ScriptParseResult parseInputScript(const std::string& text, const std::string& s
         push(at, ScriptEvent::Kind::keyUp, code);
         for (int m : modifiers) push(at, ScriptEvent::Kind::keyUp, m);
       }
+    } else if (verb == "quit") {
+      if (args != 0) return fail("quit takes no arguments");
+      e.kind = ScriptEvent::Kind::closeWindow;
+      script.events.push_back(e);
     } else if (verb == "text") {
       if (args != 1) return fail("text needs one \"quoted string\"");
       e.kind = ScriptEvent::Kind::text;
       e.text = w[3];
       script.events.push_back(e);
     } else {
-      return fail("unknown event \"" + verb + "\" (mouse, down, up, click, wheel, key, keydown, keyup, text)");
+      return fail("unknown event \"" + verb + "\" (mouse, down, up, click, wheel, key, keydown, keyup, text, quit)");
     }
   }
   std::stable_sort(script.events.begin(), script.events.end(),
@@ -189,10 +193,11 @@ ScriptParseResult loadInputScript(const std::filesystem::path& path) {
   return parseInputScript(text.str(), path.string());
 }
 
-void applyScriptFrame(const InputScript& script, int frame,
+bool applyScriptFrame(const InputScript& script, int frame,
                       const std::map<std::string, std::pair<float, float>, std::less<>>& widgets,
                       std::string& error) {
   ImGuiIO& io = ImGui::GetIO();
+  bool closeWindow = false;
   for (const ScriptEvent& e : script.events) {
     if (e.frame != frame) continue;
     switch (e.kind) {
@@ -226,8 +231,10 @@ void applyScriptFrame(const InputScript& script, int frame,
         for (unsigned c : cps) io.AddInputCharacter(c);
         break;
       }
+      case ScriptEvent::Kind::closeWindow: closeWindow = true; break;
     }
   }
+  return closeWindow;
 }
 
 void useGlfwKeyCodesInImGui() {

@@ -16,6 +16,8 @@
 //                                     delete, home, end, f1..f12
 //   frame N keydown NAME / keyup NAME  hold / release a key (modifiers: ctrl, shift, alt too)
 //   frame N text "STRING"             type characters (UTF-8)
+//   frame N quit                      close the window (as its close button does: the app asks
+//                                     first when there are unsaved changes)
 // Frames count from 0; events of one frame apply in file order before that frame is drawn.
 // It does NOT draw or know any widget; named widgets are looked up in a caller-given table.
 #include <filesystem>
@@ -28,7 +30,7 @@
 namespace skewlab::gui {
 
 struct ScriptEvent {
-  enum class Kind { mouseAt, mouseAtWidget, buttonDown, buttonUp, wheel, keyDown, keyUp, text };
+  enum class Kind { mouseAt, mouseAtWidget, buttonDown, buttonUp, wheel, keyDown, keyUp, text, closeWindow };
   int frame = 0;
   Kind kind = Kind::mouseAt;
   float x = 0, y = 0;  // mouseAt: position; mouseAtWidget: offset; wheel: y = delta
@@ -55,8 +57,9 @@ int keyCodeFromName(const std::string& name);
 
 /// Applies the events of `frame` to the current ImGui context's IO. Named widgets resolve through
 /// `widgets` (centres in framebuffer pixels); an unknown widget is reported in `error` (one line)
-/// and the event is skipped.
-void applyScriptFrame(const InputScript& script, int frame,
+/// and the event is skipped. Returns true when the frame closes the window (`quit`): the host
+/// then does what it does for the window's close button.
+bool applyScriptFrame(const InputScript& script, int frame,
                       const std::map<std::string, std::pair<float, float>, std::less<>>& widgets,
                       std::string& error);
 

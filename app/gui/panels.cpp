@@ -18,6 +18,7 @@
 #include "gui/panels.hpp"
 
 #include "gui/factor_chain.hpp"
+#include "gui/number_format.hpp"
 
 #include <skewlab/decompose/snuggle.hpp>
 #include <skewlab/diagnostics.hpp>
@@ -55,13 +56,9 @@ void remember(AppState& state, const std::string& name) {
   state.widgetCentres[name] = {0.5f * (a.x + b.x), 0.5f * (a.y + b.y)};
 }
 
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, std::abs(v) < 5e-5 ? 0.0 : v);
-  return buf;
-}
+std::string fmt(const char* format, double v) { return formatNumber(format, std::abs(v) < 5e-5 ? 0.0 : v); }
 
-const char* kSup = "\xE2\x8A\xA4";  // superscript T
+const char* kSup = "\xE1\xB5\x80";  // ᵀ, U+1D40 MODIFIER LETTER CAPITAL T (the transpose)
 
 /// A small table of an R x C matrix, entries m(c, r) in core's column-major order. With
 /// `transposed` it shows the transpose (the row-vector convention).
@@ -140,7 +137,7 @@ void showMainMenuBar(AppState& state) {
     ImGui::Separator();
     if (ImGui::MenuItem("Screenshot", "F12")) requestScreenshot(state);
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit")) state.requests.quit = true;
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(state);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -285,7 +282,12 @@ bool dragRow(AppState& state, const char* label, float* v, int n, float speed, c
     if (c > 0) ImGui::SameLine();
     ImGui::PushID(c);
     ImGui::SetNextItemWidth(each);
-    const std::string fmtWithName = std::string(kNames[c]) + " " + format;
+    // A value that would print as "-0.0" is shown as a literal "0.0" (ImGui prints a format
+    // without a conversion as is); the value core computed is what the field edits.
+    char shown[64];
+    std::snprintf(shown, sizeof shown, format, static_cast<double>(v[c]));
+    const std::string fmtWithName =
+        std::string(kNames[c]) + " " + (isNegativeZeroText(shown) ? formatNumber(format, v[c]) : std::string(format));
     changed |= ImGui::DragFloat("##v", &v[c], speed, lo, hi, fmtWithName.c_str());
     remember(state, std::string("Inspector/") + label + " " + kNames[c]);
     tip(help);
@@ -439,9 +441,9 @@ void showLessonTabs(AppState& state, PanelRect rect) {
       const char* help;
     };
     const Tab tabs[] = {
-        {"Matrices", Lesson::scene, showMatricesPanel, "Local and world matrices and every factor of M = T F R U K U\xE2\x8A\xA4"},
+        {"Matrices", Lesson::scene, showMatricesPanel, "Local and world matrices and every factor of M = T F R U K U\xE1\xB5\x80"},
         {"Factor chain", Lesson::factorChain, showFactorChainPanel, "Build M from I one factor at a time"},
-        {"Polar", Lesson::polar, showPolarPanel, "Newton's iteration Q \xE2\x86\x90 (Q + Q\xE2\x81\xBB\xE2\x8A\xA4)/2 converging to R"},
+        {"Polar", Lesson::polar, showPolarPanel, "Newton's iteration Q \xE2\x86\x90 (Q + Q\xE2\x81\xBB\xE1\xB5\x80)/2 converging to R"},
         {"Snuggle", Lesson::snuggle, showSnugglePanel, "The 24 equivalent (U, k) and the one chosen"},
     };
     for (const Tab& t : tabs) {
@@ -501,16 +503,16 @@ void showMatricesPanel(AppState& state) {
     const AffineDecomposition<float>& d = l.decomposition;
     ImGui::TextWrapped("M = T\xC2\xB7" "F\xC2\xB7R\xC2\xB7U\xC2\xB7K\xC2\xB7U%s   status %s, f = %+.0f, polar steps %d",
                        kSup, std::string(toString(d.status)).c_str(), static_cast<double>(d.f), d.polarIterations);
-    tip("Shoemake & Duff: X = Q\xC2\xB7S (polar), Q = F\xC2\xB7R (sign), S = U\xC2\xB7K\xC2\xB7U\xE2\x8A\xA4 (spectral); from core's affineDecompose");
+    tip("Shoemake & Duff: X = Q\xC2\xB7S (polar), Q = F\xC2\xB7R (sign), S = U\xC2\xB7K\xC2\xB7U\xE1\xB5\x80 (spectral); from core's affineDecompose");
     ImGui::TextUnformatted("T  translation");
     matrixTable<4, 4>("T", d.T, tr);
     factor3("F", "= f\xC2\xB7I, the mirror sign", d.F, tr);
     factor3("R", "rotation", d.R, tr);
     factor3("U", "stretch frame (rotation)", d.U, tr);
     factor3("K", "= diag(k), stretch factors", d.K, tr);
-    factor3("U\xE2\x8A\xA4", "back from the stretch frame", d.Ut, tr);
+    factor3("U\xE1\xB5\x80", "back from the stretch frame", d.Ut, tr);
     factor3("Q", "= F\xC2\xB7R, orthogonal polar factor", d.Q, tr);
-    factor3("S", "= U\xC2\xB7K\xC2\xB7U\xE2\x8A\xA4, symmetric stretch", d.S, tr);
+    factor3("S", "= U\xC2\xB7K\xC2\xB7U\xE1\xB5\x80, symmetric stretch", d.S, tr);
   }
   if (ImGui::CollapsingHeader("memory order (indices 12-14)")) {
     ImGui::TextWrapped("Where the 16 floats of the world matrix sit in memory. Highlighted: the translation.");
@@ -530,7 +532,7 @@ void showMatricesPanel(AppState& state) {
     };
     ImGui::TextUnformatted("column-major, M (skewlab, GLM)");
     grid("cm", true, false);
-    ImGui::TextUnformatted("row-major, M\xE2\x8A\xA4 (the source text)");
+    ImGui::TextUnformatted("row-major, M\xE1\xB5\x80 (the source text)");
     grid("rm", false, true);
     ImGui::TextColored(kMuted, "row-major, M (translation would be at 3, 7, 11)");
     grid("rmM", false, false);
@@ -601,7 +603,7 @@ void showPolarPanel(AppState& state) {
   const PolarResult<float>& scaled = state.lessons.polarScaled;
   const int last = static_cast<int>(std::max(plain.iterates.size(), scaled.iterates.size())) - 1;
   state.polar.step = std::clamp(state.polar.step, 0, std::max(last, 0));
-  ImGui::TextWrapped("X = the node's world linear part. Q\xE2\x82\x80 = X, Q_{i+1} = (Q_i + Q_i\xE2\x81\xBB\xE2\x8A\xA4)/2 (plain) or (g Q_i + Q_i\xE2\x81\xBB\xE2\x8A\xA4/g)/2 (scaled).");
+  ImGui::TextWrapped("X = the node's world linear part. Q\xE2\x82\x80 = X, Q_{i+1} = (Q_i + Q_i\xE2\x81\xBB\xE1\xB5\x80)/2 (plain) or (g Q_i + Q_i\xE2\x81\xBB\xE1\xB5\x80/g)/2 (scaled).");
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.7f);
   ImGui::SliderInt("iterate", &state.polar.step, 0, std::max(last, 0), "Q_%d");
   remember(state, "Polar/iterate");
@@ -647,7 +649,7 @@ void showSnugglePanel(AppState& state) {
   tip("Temporal variant: choose the U closest to last frame's, so it moves continuously");
   state.snuggle.previousFrameReference = temporal;
   const AffineDecomposition<float>& d = state.lessons.snuggled;
-  ImGui::TextWrapped("S = U\xC2\xB7K\xC2\xB7U\xE2\x8A\xA4 = (U C_i)(P_i\xE2\x8A\xA4K P_i)(U C_i)\xE2\x8A\xA4 for all 24 C_i; chosen: #%d, angle %s\xC2\xB0",
+  ImGui::TextWrapped("S = U\xC2\xB7K\xC2\xB7U\xE1\xB5\x80 = (U C_i)(P_i\xE1\xB5\x80K P_i)(U C_i)\xE1\xB5\x80 for all 24 C_i; chosen: #%d, angle %s\xC2\xB0",
                      d.snuggleIndex, fmt("%.2f", degrees(d.snuggleAngleRad)).c_str());
   if (ImGui::BeginTable("candidates", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
                                               ImGuiTableFlags_SizingStretchProp)) {
@@ -723,9 +725,38 @@ void savePath(AppState& state, const std::filesystem::path& path) {
   state.status = "saved " + std::filesystem::absolute(path).string();
 }
 
+/// Carries out what waited for the unsaved-changes question (the changes are saved or discarded).
+void continuePending(AppState& state) {
+  PanelScratch& sc = state.scratch;
+  const PanelScratch::Pending pending = sc.pending;
+  sc.pending = PanelScratch::Pending::none;
+  switch (pending) {
+    case PanelScratch::Pending::none: break;
+    case PanelScratch::Pending::preset: loadPreset(state, sc.pendingPreset); break;
+    case PanelScratch::Pending::open:
+      sc.pathBuffer = state.scenePath.string();
+      sc.openPopupRequested = true;
+      break;
+    case PanelScratch::Pending::quit: state.requests.quit = true; break;
+  }
+  sc.pendingPreset.clear();
+}
+
+/// Asks about unsaved changes before `pending`, or carries it out at once on a clean scene.
+void askBefore(AppState& state, PanelScratch::Pending pending) {
+  state.scratch.pending = pending;
+  if (state.dirty)
+    state.scratch.discardPopupRequested = true;
+  else
+    continuePending(state);
+}
+
+/// The path field of Open / Save as. Accepting returns true; Cancel (or Esc) drops any action
+/// that was waiting for the save.
 bool pathPopup(const char* title, const char* action, std::string& buffer, AppState& state) {
   bool accepted = false;
   if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    state.shownPopup = title;
     ImGui::TextUnformatted("Scene file path (JSON):");
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     ImGui::SetNextItemWidth(420.0f * ImGui::GetFontSize() / 15.0f);
@@ -737,7 +768,10 @@ bool pathPopup(const char* title, const char* action, std::string& buffer, AppSt
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+      state.scratch.pending = PanelScratch::Pending::none;
+      ImGui::CloseCurrentPopup();
+    }
     ImGui::EndPopup();
   }
   return accepted;
@@ -745,16 +779,7 @@ bool pathPopup(const char* title, const char* action, std::string& buffer, AppSt
 
 }  // namespace
 
-void requestOpen(AppState& state) {
-  if (state.dirty) {
-    state.scratch.pendingOpen = true;
-    state.scratch.pendingPreset.clear();
-    state.scratch.discardPopupRequested = true;
-    return;
-  }
-  state.scratch.pathBuffer = state.scenePath.string();
-  state.scratch.openPopupRequested = true;
-}
+void requestOpen(AppState& state) { askBefore(state, PanelScratch::Pending::open); }
 
 void requestSave(AppState& state) {
   if (state.scenePath.empty()) {
@@ -766,16 +791,13 @@ void requestSave(AppState& state) {
 }
 
 void requestPreset(AppState& state, const std::string& name) {
-  if (state.dirty) {
-    state.scratch.pendingPreset = name;
-    state.scratch.pendingOpen = false;
-    state.scratch.discardPopupRequested = true;
-    return;
-  }
-  loadPreset(state, name);
+  state.scratch.pendingPreset = name;
+  askBefore(state, PanelScratch::Pending::preset);
 }
 
 void requestScreenshot(AppState& state) { state.requests.screenshot = true; }
+
+void requestQuit(AppState& state) { askBefore(state, PanelScratch::Pending::quit); }
 
 void resetSelectedNode(AppState& state) {
   if (!hasSelection(state)) return;
@@ -789,6 +811,7 @@ void resetSelectedNode(AppState& state) {
 
 void showFilePopups(AppState& state) {
   PanelScratch& sc = state.scratch;
+  state.shownPopup.clear();
   if (sc.discardPopupRequested) { ImGui::OpenPopup("Unsaved changes"); sc.discardPopupRequested = false; }
   if (sc.openPopupRequested) { ImGui::OpenPopup("Open scene"); sc.openPopupRequested = false; }
   if (sc.saveAsPopupRequested) { ImGui::OpenPopup("Save scene as"); sc.saveAsPopupRequested = false; }
@@ -796,38 +819,40 @@ void showFilePopups(AppState& state) {
   if (!state.errorPopup.empty() && !ImGui::IsPopupOpen("Error")) ImGui::OpenPopup("Error");
 
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("\"%s\" has unsaved changes.", state.scene.name.c_str());
-    bool proceed = false;
+    state.shownPopup = "Unsaved changes";
+    const char* what = sc.pending == PanelScratch::Pending::quit ? "Quit anyway?" : "Continue anyway?";
+    ImGui::Text("\"%s\" has unsaved changes. %s", state.scene.name.c_str(), what);
     if (ImGui::Button("Save first")) {
-      requestSave(state);
-      proceed = !state.dirty;  // saved in place; a new file goes through "Save scene as" first
       ImGui::CloseCurrentPopup();
+      requestSave(state);  // saved in place, or through "Save scene as" for a new file
+      if (!state.dirty) continuePending(state);
+      else if (!sc.saveAsPopupRequested) sc.pending = PanelScratch::Pending::none;  // failed: error shown
     }
+    remember(state, "Unsaved changes/save");
     ImGui::SameLine();
     if (ImGui::Button("Discard changes")) {
-      proceed = true;
       ImGui::CloseCurrentPopup();
+      state.dirty = false;
+      continuePending(state);
     }
     remember(state, "Unsaved changes/discard");
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) {
-      sc.pendingPreset.clear();
-      sc.pendingOpen = false;
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
       ImGui::CloseCurrentPopup();
+      sc.pending = PanelScratch::Pending::none;
     }
-    if (proceed) {
-      state.dirty = false;
-      if (!sc.pendingPreset.empty()) loadPreset(state, sc.pendingPreset);
-      if (sc.pendingOpen) { sc.pathBuffer = state.scenePath.string(); sc.openPopupRequested = true; }
-      sc.pendingPreset.clear();
-      sc.pendingOpen = false;
-    }
+    remember(state, "Unsaved changes/cancel");
     ImGui::EndPopup();
   }
   if (pathPopup("Open scene", "Open", sc.pathBuffer, state)) openPath(state, sc.pathBuffer);
-  if (pathPopup("Save scene as", "Save", sc.pathBuffer, state)) savePath(state, sc.pathBuffer);
+  if (pathPopup("Save scene as", "Save", sc.pathBuffer, state)) {
+    savePath(state, sc.pathBuffer);
+    if (!state.dirty) continuePending(state);  // e.g. quit after "Save first" on a new scene
+    else sc.pending = PanelScratch::Pending::none;  // the save failed (error shown): do nothing
+  }
 
   if (ImGui::BeginPopupModal("Rename node", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    state.shownPopup = "Rename node";
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     const bool enter = ImGui::InputText("name", &sc.renameBuffer, ImGuiInputTextFlags_EnterReturnsTrue);
     if (ImGui::Button("Rename") || enter) {
@@ -840,6 +865,7 @@ void showFilePopups(AppState& state) {
     ImGui::EndPopup();
   }
   if (ImGui::BeginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    state.shownPopup = "Error";
     ImGui::PushTextWrapPos(ImGui::GetFontSize() * 36.0f);
     ImGui::TextUnformatted(state.errorPopup.c_str());
     ImGui::PopTextWrapPos();
@@ -859,6 +885,7 @@ std::span<const ShortcutRow> shortcutTable() {
       {"R", "reset the selected node to its loaded transform"},
       {"Ctrl+O", "open a scene file"},
       {"Ctrl+S", "save the scene"},
+      {"Ctrl+Q", "quit (asks first about unsaved changes)"},
       {"F12", "screenshot (PNG) of the window"},
       {"F1", "this help"},
       {"Ctrl+click", "type a value into a drag field"},
@@ -900,6 +927,7 @@ void handleShortcuts(AppState& state) {
   if (pressed(GLFW_KEY_F12)) requestScreenshot(state);
   if (ctrl && pressed(GLFW_KEY_O)) requestOpen(state);
   if (ctrl && pressed(GLFW_KEY_S)) requestSave(state);
+  if (ctrl && pressed(GLFW_KEY_Q)) requestQuit(state);
   if (ctrl) return;
   if (pressed(GLFW_KEY_SPACE)) {
     if (state.lesson != Lesson::factorChain) {

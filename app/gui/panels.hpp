@@ -25,7 +25,7 @@ void showStatusBar(AppState& state, PanelRect rect);
 void showFilePopups(AppState& state);
 void showHelpOverlay(AppState& state);
 
-/// Space, arrows, 1-4, R, Ctrl+O, Ctrl+S, F12, F1 (ignored while a text field has focus).
+/// Space, arrows, 1-4, R, Ctrl+O, Ctrl+S, Ctrl+Q, F12, F1 (ignored while a text field has focus).
 void handleShortcuts(AppState& state);
 
 /// Advances time-driven lessons by dt seconds.
@@ -36,6 +36,9 @@ void requestOpen(AppState& state);
 void requestSave(AppState& state);
 void requestPreset(AppState& state, const std::string& name);
 void requestScreenshot(AppState& state);
+/// Quit (menu, Ctrl+Q, the window's close button, a script's `quit`): asks first when the scene
+/// has unsaved changes (Save first / Discard changes / Cancel), else sets requests.quit.
+void requestQuit(AppState& state);
 void resetSelectedNode(AppState& state);
 
 /// The shortcut table of the help overlay, as (keys, action) rows; also used by --help.

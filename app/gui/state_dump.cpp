@@ -32,6 +32,10 @@ std::string writeStateDump(const AppState& state, const std::filesystem::path& p
   }
   j["world"] = world;
   j["status"] = state.status;
+  j["popup"] = state.shownPopup;           // the modal open on the last frame, "" for none
+  j["quitRequested"] = state.requests.quit;
+  j["frames"] = state.frameIndex;          // frames drawn, the warm-up frame included
+  if (state.lessons.valid) j["snuggleIndex"] = state.lessons.snuggled.snuggleIndex;  // the Snuggle tab's choice
   return writeFileAtomically(path, j.dump(2) + "\n").error;
 }
 

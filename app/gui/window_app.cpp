@@ -1,10 +1,11 @@
-// window_app: `skewlab app` in a GLFW window: OpenGL 3.3 core, 4x MSAA, resizable, vsync, hi-DPI
+// window_app: `skewlab app` in a GLFW window: OpenGL 3.3 core, resizable, vsync, hi-DPI
 // aware (everything is laid out in framebuffer pixels; mouse positions are scaled to match).
 // GL entry points come from glfwGetProcAddress through the project's loader (render/gl_loader);
 // ImGui's GLFW backend (in libimgui.a) feeds input; the OpenGL3 backend is the project's copy.
 // It does NOT draw any panel itself (frame_loop.cpp) and does NOT link libGL directly.
 #include "gui/app_host.hpp"
 #include "gui/frame_loop.hpp"
+#include "gui/panels.hpp"
 
 #include "headless/png_writer.hpp"
 #include "render/imgui_layer.hpp"
@@ -72,7 +73,9 @@ HostResult runWindowed(AppState& state, const AppOptions& options) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, 4);
+  // No multisampled default framebuffer: only the central view is antialiased, through its own
+  // 4x target (Renderer::beginView); the ImGui panels do not need it and would cost 4x the fill.
+  glfwWindowHint(GLFW_SAMPLES, 0);
   glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
   glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // window size follows the monitor's content scale
   GLFWwindow* window = glfwCreateWindow(options.width, options.height, "skewlab", nullptr, nullptr);
@@ -111,8 +114,14 @@ HostResult runWindowed(AppState& state, const AppOptions& options) {
     std::vector<double> frameMs;
     auto last = std::chrono::steady_clock::now();
     const int benchmarkWarmup = 10;
-    for (int frame = 0; !glfwWindowShouldClose(window) && !state.requests.quit; ++frame) {
+    for (int frame = 0; !state.requests.quit; ++frame) {
       glfwPollEvents();
+      if (glfwWindowShouldClose(window)) {
+        // The close button (or the window manager) asks; unsaved changes get the question first.
+        glfwSetWindowShouldClose(window, GLFW_FALSE);
+        requestQuit(state);
+        if (state.requests.quit) break;
+      }
       glfwGetFramebufferSize(window, &fbW, &fbH);
       int winW = 0, winH = 0;
       glfwGetWindowSize(window, &winW, &winH);

@@ -63,6 +63,7 @@ inline constexpr GLenum LINK_STATUS = 0x8B82;
 inline constexpr GLenum INFO_LOG_LENGTH = 0x8B84;
 inline constexpr GLenum READ_FRAMEBUFFER = 0x8CA8;
 inline constexpr GLenum DRAW_FRAMEBUFFER = 0x8CA9;
+inline constexpr GLenum DRAW_FRAMEBUFFER_BINDING = 0x8CA6;
 inline constexpr GLenum FRAMEBUFFER_COMPLETE = 0x8CD5;
 inline constexpr GLenum COLOR_ATTACHMENT0 = 0x8CE0;
 inline constexpr GLenum FRAMEBUFFER = 0x8D40;

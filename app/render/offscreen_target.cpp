@@ -34,7 +34,10 @@ OffscreenTargetResult OffscreenTarget::create(const GlFunctions& gl, int width, 
 
   gl.GenRenderbuffers(1, &t->msaaColor_);
   gl.BindRenderbuffer(gl::RENDERBUFFER, t->msaaColor_);
-  gl.RenderbufferStorageMultisample(gl::RENDERBUFFER, t->samples_, gl::RGBA8, width, height);
+  if (t->samples_ > 1)
+    gl.RenderbufferStorageMultisample(gl::RENDERBUFFER, t->samples_, gl::RGBA8, width, height);
+  else
+    gl.RenderbufferStorage(gl::RENDERBUFFER, gl::RGBA8, width, height);
   gl.GenFramebuffers(1, &t->msaaFbo_);
   gl.BindFramebuffer(gl::FRAMEBUFFER, t->msaaFbo_);
   gl.FramebufferRenderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, t->msaaColor_);
@@ -67,11 +70,39 @@ void OffscreenTarget::bind() const {
   gl_.Viewport(0, 0, width_, height_);
 }
 
-void OffscreenTarget::readInto(RgbaImage& image) const {
+void OffscreenTarget::resolve() const {
   gl_.BindFramebuffer(gl::READ_FRAMEBUFFER, msaaFbo_);
   gl_.BindFramebuffer(gl::DRAW_FRAMEBUFFER, resolveFbo_);
   gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, gl::COLOR_BUFFER_BIT, gl::NEAREST);
   gl_.BindFramebuffer(gl::READ_FRAMEBUFFER, resolveFbo_);
+}
+
+void OffscreenTarget::copyTo(unsigned framebuffer, int x, int y) const {
+  gl_.Disable(gl::SCISSOR_TEST);  // blits are scissored
+  gl_.BindFramebuffer(gl::DRAW_FRAMEBUFFER, framebuffer);
+  if (framebuffer != directCopyDestination_) {
+    directCopy_ = DirectCopy::untried;
+    directCopyDestination_ = framebuffer;
+  }
+  if (directCopy_ != DirectCopy::unsupported) {
+    // One blit: resolve straight into the destination. GL 3.3 allows that only between matching
+    // formats, which a window's default framebuffer (often RGB8 or BGRA8) need not have: the
+    // first attempt tells, and a refusal (INVALID_OPERATION, nothing drawn) is not repeated.
+    while (gl_.GetError() != gl::NO_ERROR) {}  // start from a clean error state
+    gl_.BindFramebuffer(gl::READ_FRAMEBUFFER, msaaFbo_);
+    gl_.BlitFramebuffer(0, 0, width_, height_, x, y, x + width_, y + height_, gl::COLOR_BUFFER_BIT, gl::NEAREST);
+    directCopy_ = gl_.GetError() == gl::NO_ERROR ? DirectCopy::supported : DirectCopy::unsupported;
+  }
+  if (directCopy_ == DirectCopy::unsupported) {
+    resolve();  // into our own RGBA8 buffer, then a plain copy, which any format pair allows
+    gl_.BindFramebuffer(gl::DRAW_FRAMEBUFFER, framebuffer);
+    gl_.BlitFramebuffer(0, 0, width_, height_, x, y, x + width_, y + height_, gl::COLOR_BUFFER_BIT, gl::NEAREST);
+  }
+  gl_.BindFramebuffer(gl::FRAMEBUFFER, framebuffer);
+}
+
+void OffscreenTarget::readInto(RgbaImage& image) const {
+  resolve();
   const std::size_t stride = static_cast<std::size_t>(width_) * 4;
   image.width = width_;
   image.height = height_;

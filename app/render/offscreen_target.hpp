@@ -1,6 +1,7 @@
 #pragma once
-// offscreen_target: a 4x multisampled framebuffer object, its single-sample resolve target and
-// the read-back into an RgbaImage (rows flipped to top-down).
+// offscreen_target: a 4x multisampled framebuffer object (or a plain one with samples = 1), its
+// single-sample resolve target, the read-back into an RgbaImage (rows flipped to top-down) and a
+// copy of the resolved image into another framebuffer (the GUI's multisampled scene view).
 // It does: plain OpenGL 3.3 FBO work through the shared GL table, and size validation against
 // the context's limits. It does NOT: create the GL context (headless/ does that with OSMesa, the
 // GUI with GLFW) or encode images.
@@ -31,7 +32,8 @@ struct OffscreenTargetResult {
 
 class OffscreenTarget {
  public:
-  /// samples is clamped to the context's GL_MAX_SAMPLES (1 = no multisampling).
+  /// samples is clamped to the context's GL_MAX_SAMPLES (1 = no multisampling: a plain
+  /// renderbuffer, since some drivers round a 1-sample request up to their smallest MSAA mode).
   static OffscreenTargetResult create(const GlFunctions& gl, int width, int height, int samples = 4);
   ~OffscreenTarget();
   OffscreenTarget(const OffscreenTarget&) = delete;
@@ -46,12 +48,19 @@ class OffscreenTarget {
   /// Resolves the samples and reads the pixels back, top row first. Waits for the GPU.
   void readInto(RgbaImage& image) const;
   RgbaImage read() const;
+  /// Resolves the samples and copies the whole image to (x, y) (GL window coordinates, origin
+  /// bottom-left) of `framebuffer`, which is left bound, with the viewport unchanged.
+  void copyTo(unsigned framebuffer, int x, int y) const;
 
  private:
   explicit OffscreenTarget(const GlFunctions& gl) : gl_(gl) {}
+  void resolve() const;  // msaaFbo_ -> resolveFbo_; leaves resolveFbo_ bound for reading
   GlFunctions gl_;  // a copy: the target may outlive whoever loaded it
   int width_ = 0, height_ = 0, samples_ = 0;
   unsigned msaaFbo_ = 0, msaaColor_ = 0, resolveFbo_ = 0, resolveColor_ = 0;
+  enum class DirectCopy { untried, supported, unsupported };
+  mutable DirectCopy directCopy_ = DirectCopy::untried;  // copyTo: can one blit resolve into the destination?
+  mutable unsigned directCopyDestination_ = 0;          // ... the framebuffer directCopy_ was tried on
 };
 
 }  // namespace skewlab::render

@@ -217,13 +217,41 @@ Renderer::~Renderer() {
   if (linesProgram_) gl_.DeleteProgram(linesProgram_);
 }
 
+bool Renderer::beginView(Viewport view, FramebufferSize framebuffer, int samples) {
+  view_.reset();
+  if (view.width <= 0 || view.height <= 0) return false;
+  if (!viewTarget_ || viewTarget_->width() != view.width || viewTarget_->height() != view.height ||
+      viewTarget_->samples() != std::clamp(samples, 1, std::max(1, queryFramebufferLimits(gl_).maxSamples))) {
+    viewTarget_.reset();
+    viewTarget_ = OffscreenTarget::create(gl_, view.width, view.height, samples).target;
+    if (!viewTarget_) return false;
+  }
+  gl::GLint destination = 0;
+  gl_.GetIntegerv(gl::DRAW_FRAMEBUFFER_BINDING, &destination);
+  view_ = ViewPass{view, framebuffer, static_cast<unsigned>(destination)};
+  viewTarget_->bind();
+  return true;
+}
+
+void Renderer::endView() {
+  if (!view_) return;
+  const ViewPass pass = *view_;
+  view_.reset();
+  // GL's window origin is bottom-left; Viewport's is top-left.
+  viewTarget_->copyTo(pass.destination, pass.view.x, pass.framebuffer.height - (pass.view.y + pass.view.height));
+  gl_.Viewport(0, 0, pass.framebuffer.width, pass.framebuffer.height);
+}
+
 void Renderer::upload(Viewport panel, FramebufferSize framebuffer) {
   const GlFunctions& gl = gl_;
+  // The bound GL framebuffer covers the whole framebuffer, or only the view of a view pass.
+  const Viewport target = view_ ? view_->view : Viewport{0, 0, framebuffer.width, framebuffer.height};
   // GL's window origin is bottom-left; Viewport's is top-left.
-  const int glY = framebuffer.height - (panel.y + panel.height);
-  gl.Viewport(panel.x, glY, panel.width, panel.height);
+  const int glX = panel.x - target.x;
+  const int glY = target.height - (panel.y - target.y + panel.height);
+  gl.Viewport(glX, glY, panel.width, panel.height);
   gl.Enable(gl::SCISSOR_TEST);
-  gl.Scissor(panel.x, glY, panel.width, panel.height);
+  gl.Scissor(glX, glY, panel.width, panel.height);
   gl.Disable(gl::DEPTH_TEST);
   gl.Disable(gl::CULL_FACE);
   gl.Disable(gl::STENCIL_TEST);

@@ -11,6 +11,7 @@
 #include "render/frame_desc.hpp"
 #include "render/gl_loader.hpp"
 #include "render/imgui_layer.hpp"
+#include "render/offscreen_target.hpp"
 #include "render/stroke_geometry.hpp"
 
 #include <memory>
@@ -53,12 +54,30 @@ class Renderer {
   /// side-by-side comparison is not distorted by framing.
   void drawPanels(std::span<const FrameDesc> panels, FramebufferSize framebuffer, const TextOverlay& text);
 
+  /// A multisampled view: between beginView and endView, drawFrame renders into an offscreen
+  /// target the size of `view` (a rectangle of the bound framebuffer, of size `framebuffer`) with
+  /// `samples` samples; endView resolves it and copies it into `view`. Panel rectangles, sizes and
+  /// text positions stay in framebuffer pixels, so the picture is the one drawFrame would draw
+  /// directly, only antialiased, while the rest of the framebuffer (the GUI's ImGui panels) is not
+  /// multisampled, which is far cheaper on a software rasterizer. If the target cannot be created,
+  /// frames are drawn straight into the framebuffer (no antialiasing) and beginView returns false.
+  bool beginView(Viewport view, FramebufferSize framebuffer, int samples = 4);
+  void endView();
+
   /// The GL table this renderer loaded; the headless target reuses it.
   const GlFunctions& gl() const { return gl_; }
 
  private:
   explicit Renderer(const GlFunctions& gl) : gl_(gl) {}
   void upload(Viewport panel, FramebufferSize framebuffer);
+
+  struct ViewPass {
+    Viewport view;
+    FramebufferSize framebuffer;
+    unsigned destination = 0;  // the framebuffer bound before beginView
+  };
+  std::optional<ViewPass> view_;            // set between beginView and endView (target created)
+  std::unique_ptr<OffscreenTarget> viewTarget_;  // kept between frames; recreated on resize
 
   GlFunctions gl_;
   unsigned fillProgram_ = 0, linesProgram_ = 0;

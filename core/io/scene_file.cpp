@@ -145,6 +145,12 @@ struct InvalidScene {
   bool atKey = false;
 };
 
+// A user string (key, node name) inside an error message, JSON-quoted so that control characters
+// (an escaped newline in a key) cannot split the one-line message.
+std::string jsonQuoted(const std::string& text) {
+  return Json(text).dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
 [[noreturn]] void invalid(JsonPath path, std::string message, bool atKey = false) {
   throw InvalidScene{std::move(path), std::move(message), atKey};
 }
@@ -171,7 +177,7 @@ void requireKeys(const Json& object, const JsonPath& path, std::initializer_list
   for (auto it = object.begin(); it != object.end(); ++it) {
     bool known = false;
     for (auto a : allowed) known = known || it.key() == a;
-    if (!known) invalid(child(path, it.key()), "unknown key \"" + it.key() + "\"", true);
+    if (!known) invalid(child(path, it.key()), "unknown key " + jsonQuoted(it.key()), true);
   }
 }
 
@@ -251,7 +257,7 @@ Scene buildScene(const Json& root) {
     if (!n.contains("name") || !n["name"].is_string() || n["name"].get<std::string>().empty())
       invalid(n.contains("name") ? child(np, "name") : np, describe(np) + " needs a non-empty string \"name\"");
     r.node.name = n["name"].get<std::string>();
-    if (byName.count(r.node.name)) invalid(child(np, "name"), "duplicate node name \"" + r.node.name + "\"");
+    if (byName.count(r.node.name)) invalid(child(np, "name"), "duplicate node name " + jsonQuoted(r.node.name));
     if (n.contains("parent") && !n["parent"].is_null()) {
       if (!n["parent"].is_string()) invalid(child(np, "parent"), "\"parent\" must be a node name or null");
       r.parentName = n["parent"].get<std::string>();
@@ -282,12 +288,12 @@ Scene buildScene(const Json& root) {
   // Parents before children: resolve names, then emit in dependency order (stable w.r.t. the file).
   for (const RawNode& r : raw)
     if (!r.parentName.empty() && !byName.count(r.parentName))
-      invalid(child(r.path, "parent"), "node \"" + r.node.name + "\" has unknown parent \"" + r.parentName + "\"");
+      invalid(child(r.path, "parent"), "node " + jsonQuoted(r.node.name) + " has unknown parent " + jsonQuoted(r.parentName));
   std::vector<int> state(raw.size(), 0);  // 0 new, 1 on the current path, 2 emitted
   std::vector<NodeIndex> newIndex(raw.size(), kNoParent);
   auto emit = [&](auto&& self, std::size_t i) -> void {
     if (state[i] == 2) return;
-    if (state[i] == 1) invalid(child(raw[i].path, "parent"), "parent cycle through node \"" + raw[i].node.name + "\"");
+    if (state[i] == 1) invalid(child(raw[i].path, "parent"), "parent cycle through node " + jsonQuoted(raw[i].node.name));
     state[i] = 1;
     NodeT<float> node = raw[i].node;
     if (!raw[i].parentName.empty()) {

@@ -142,6 +142,7 @@ TEST_CASE("each kind of malformed scene gives one clear error with its position"
       {"negative shape", head + R"({"name": "A", "shape": {"width": 1, "height": -2}}]})", "shape height must be > 0"},
       {"zero quaternion", head + R"({"name": "A", "rotation": {"quaternion": {"w": 0, "x": 0, "y": 0, "z": 0}}}]})",
        "zero length"},
+      {"control character in a key", head + "{\"name\": \"A\", \"par\\nt\": null}]}", "unknown key \"par\\nt\""},
       {"two rotation forms", head + R"({"name": "A", "rotation": {"euler_deg": [0,0,0], "quaternion": {}}}]})",
        "must be {\"euler_deg\""},
   };

@@ -6,6 +6,13 @@
 set(SKEWLAB_APP_EXE $<TARGET_FILE:skewlab_gui_dev>)
 
 add_executable(skewlab_gui_image_compare image_compare.cpp)
+
+# Number formatting of the panels (a zero prints without a sign): a plain C++ check.
+add_executable(skewlab_gui_number_format_test number_format_test.cpp)
+target_include_directories(skewlab_gui_number_format_test PRIVATE ${PROJECT_SOURCE_DIR}/app)
+skewlab_warnings(skewlab_gui_number_format_test)
+add_test(NAME gui.number_format_zero_has_no_sign COMMAND skewlab_gui_number_format_test)
+set_tests_properties(gui.number_format_zero_has_no_sign PROPERTIES LABELS gui)
 target_link_libraries(skewlab_gui_image_compare PRIVATE skewlab_headless)
 skewlab_warnings(skewlab_gui_image_compare)
 
@@ -21,6 +28,11 @@ endfunction()
 skewlab_gui_test(gui.drag_rotation_slider_changes_world gui)
 skewlab_gui_test(gui.policy_keys_switch_policy gui)
 skewlab_gui_test(gui.hierarchy_reparent_by_drag_and_drop gui)
+skewlab_gui_test(gui.quit_with_unsaved_changes_asks gui)
+skewlab_gui_test(gui.quit_discard_changes_exits gui)
+skewlab_gui_test(gui.quit_ctrl_q_cancel_keeps_running gui)
+skewlab_gui_test(gui.quit_clean_scene_exits gui)
+skewlab_gui_test(gui.snuggle_reference_resets_on_selection gui)
 skewlab_gui_test(gui.bad_scene_file_exits_1 gui)
 skewlab_gui_test(gui.bad_script_exits_1 gui)
 skewlab_gui_test(gui.usage_errors_exit_2 gui)
