@@ -4,10 +4,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 namespace skewlab {
@@ -42,19 +44,32 @@ class HierarchyError : public std::runtime_error {
 
 /// A flat array of nodes in which every parent index is smaller than its child's index, and
 /// names are unique and non-empty. These invariants let a world pass run once, front to back.
+/// A name -> index hash map makes add() and find() O(1) (building N nodes is O(N)); it is kept
+/// right by add() and rename(), so a node's name must be changed through rename(), never by
+/// assigning to operator[](i).name (that would leave find() answering for the old name).
 template <class Scalar> class HierarchyT {
  public:
   using Node = NodeT<Scalar>;
 
+  /// Reserves room for n nodes (the node array and the name index), so n add() calls do not
+  /// reallocate.
+  void reserve(NodeIndex n) {
+    if (n <= 0) return;
+    nodes_.reserve(static_cast<std::size_t>(n));
+    index_.reserve(static_cast<std::size_t>(n));
+  }
+
   /// Appends a node. Throws HierarchyError if the name is empty or taken, or the parent is not
-  /// an existing node (which keeps parents before children).
+  /// an existing node (which keeps parents before children). O(1) amortised.
   NodeIndex add(Node node) {
     if (node.name.empty()) throw HierarchyError("node name is empty");
     if (find(node.name)) throw HierarchyError("duplicate node name \"" + node.name + "\"");
     if (node.parent != kNoParent && (node.parent < 0 || node.parent >= size()))
       throw HierarchyError("node \"" + node.name + "\" has a parent index out of range");
+    const NodeIndex i = size();
+    index_.emplace(node.name, i);
     nodes_.push_back(std::move(node));
-    return size() - 1;
+    return i;
   }
 
   /// Convenience: add(name, parent name or "" for a root, transform, shape).
@@ -69,16 +84,31 @@ template <class Scalar> class HierarchyT {
     return add(Node{std::move(name), parent, local, shape});
   }
 
-  /// Index of the node with this name, if any. O(N).
+  /// Renames node i. Throws HierarchyError if i is out of range, the name is empty, or another
+  /// node already has it (renaming a node to its own name is a no-op). O(1).
+  void rename(NodeIndex i, std::string name) {
+    if (i < 0 || i >= size()) throw HierarchyError("rename: node index out of range");
+    if (name.empty()) throw HierarchyError("node name is empty");
+    Node& node = nodes_[static_cast<std::size_t>(i)];
+    if (name == node.name) return;
+    if (find(name)) throw HierarchyError("duplicate node name \"" + name + "\"");
+    index_.erase(node.name);
+    index_.emplace(name, i);
+    node.name = std::move(name);
+  }
+
+  /// Index of the node with this name, if any. O(1).
   std::optional<NodeIndex> find(std::string_view name) const {
-    for (std::size_t i = 0; i < nodes_.size(); ++i)
-      if (nodes_[i].name == name) return static_cast<NodeIndex>(i);
-    return std::nullopt;
+    const auto it = index_.find(name);
+    if (it == index_.end()) return std::nullopt;
+    return it->second;
   }
 
   NodeIndex size() const { return static_cast<NodeIndex>(nodes_.size()); }
   bool empty() const { return nodes_.empty(); }
   const Node& operator[](NodeIndex i) const { return nodes_[static_cast<std::size_t>(i)]; }
+  /// Mutable access to a node's local transform, shape and rotation form. Do not change name
+  /// (use rename) or parent (the invariants are not re-checked).
   Node& operator[](NodeIndex i) { return nodes_[static_cast<std::size_t>(i)]; }
   const std::vector<Node>& nodes() const { return nodes_; }
 
@@ -91,13 +121,20 @@ template <class Scalar> class HierarchyT {
 
   template <class Other> HierarchyT<Other> cast() const {
     HierarchyT<Other> out;
+    out.reserve(size());
     for (const Node& n : nodes_)
       out.add(NodeT<Other>{n.name, n.parent, n.local.template cast<Other>(), n.shape, n.rotationForm});
     return out;
   }
 
  private:
+  // Transparent hashing, so find(std::string_view) needs no temporary std::string.
+  struct NameHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const noexcept { return std::hash<std::string_view>{}(s); }
+  };
   std::vector<Node> nodes_;
+  std::unordered_map<std::string, NodeIndex, NameHash, std::equal_to<>> index_;
 };
 
 using Hierarchy = HierarchyT<float>;

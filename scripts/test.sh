@@ -22,6 +22,7 @@ if [ -x "$SKEWLAB_ROOT/tests/fuzz/run_fuzzers.sh" ] && command -v clang++ >/dev/
   echo "skewlab: fuzz targets, ${SKEWLAB_FUZZ_SECONDS:-30} s each" >&2
   CC=clang CXX=clang++ cmake -S "$SKEWLAB_ROOT" -B "$SKEWLAB_ROOT/build/fuzz" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DSKEWLAB_FUZZ=ON -DSKEWLAB_BUILD_APP=OFF >/dev/null
-  cmake --build "$SKEWLAB_ROOT/build/fuzz" -j "$(nproc)" --target skewlab_fuzz_targets
-  "$SKEWLAB_ROOT/tests/fuzz/run_fuzzers.sh" "${SKEWLAB_FUZZ_SECONDS:-30}" "$SKEWLAB_ROOT/build/fuzz"
+  cmake --build "$SKEWLAB_ROOT/build/fuzz" -j "$(nproc)" \
+    --target skewlab_fuzz_matrix_text skewlab_fuzz_scene_json skewlab_fuzz_decompose
+  FUZZ_JOBS="$(nproc)" "$SKEWLAB_ROOT/tests/fuzz/run_fuzzers.sh" "${SKEWLAB_FUZZ_SECONDS:-30}" "$SKEWLAB_ROOT/build/fuzz/tests/fuzz"
 fi

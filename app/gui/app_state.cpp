@@ -218,7 +218,7 @@ std::string renameNode(AppState& state, NodeIndex index, const std::string& name
   if (index < 0 || index >= h.size()) return "no such node";
   if (name.empty()) return "a node name cannot be empty";
   if (auto other = h.find(name); other && *other != index) return "there is already a node named \"" + name + "\"";
-  h[index].name = name;
+  h.rename(index, name);
   state.dirty = true;
   return {};
 }

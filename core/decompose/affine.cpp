@@ -1,6 +1,8 @@
 // The full affine decomposition M = T F R U K U^T and its recompositions.
 #include "affine.hpp"
 
+#include <algorithm>
+
 #include "matrix_util.hpp"
 
 #include "../transform.hpp"
@@ -30,10 +32,10 @@ template <class Scalar> AffineDecomposition<Scalar> identityParts(DecomposeStatu
   return d;
 }
 
-template <class Scalar> bool allPartsFinite(const AffineDecomposition<Scalar>& d) {
-  return allFinite(d.t) && allFinite(d.Q) && allFinite(d.S) && allFinite(d.R) && allFinite(d.U) &&
-         allFinite(d.k) && std::isfinite(d.residuals.reconstruction) && std::isfinite(d.residuals.orthogonality) &&
-         std::isfinite(d.residuals.symmetry);
+template <class Scalar> bool allPartsFinite(const AffineDecomposition<Scalar>& d, bool withResiduals) {
+  return allFinite(d.t) && allFinite(d.Q) && allFinite(d.S) && allFinite(d.R) && allFinite(d.U) && allFinite(d.k) &&
+         (!withResiduals || (std::isfinite(d.residuals.reconstruction) && std::isfinite(d.residuals.orthogonality) &&
+                             std::isfinite(d.residuals.symmetry)));
 }
 
 }  // namespace
@@ -48,46 +50,66 @@ template <class Scalar> AffineDecomposition<Scalar> affineDecompose(const Mat4<S
   d.T = translation.T;
   d.X = translation.X;
 
-  // Phase 2: X = Q S.
-  const PolarResult<Scalar> polar = polarDecompose(d.X, options.polar);
-  d.Q = polar.Q;
-  d.S = polar.S;
-  d.polarIterations = polar.iterations;
-  d.polarConverged = polar.converged;
-
-  // Phase 3: Q = F R, the sign from det Q itself (see factor_rotation.hpp).
-  const RotationFactors<Scalar> rotation = factorRotation(d.Q);
-  d.f = rotation.f;
-  d.F = identity3<Scalar>() * d.f;
-  d.R = rotation.R;
+  // Phase 2: X = Q S.  Phase 3: Q = F R, the sign from det Q itself (see factor_rotation.hpp).
+  const auto adoptPolar = [&d](const PolarResult<Scalar>& p) {
+    d.Q = p.Q;
+    d.S = p.S;
+    d.polarIterations = p.iterations;
+    d.polarConverged = p.converged;
+    const RotationFactors<Scalar> rotation = factorRotation(d.Q);
+    d.f = rotation.f;
+    d.F = identity3<Scalar>() * d.f;
+    d.R = rotation.R;
+  };
+  PolarResult<Scalar> polar = polarDecompose(d.X, options.polar);
+  adoptPolar(polar);
 
   // Phase 4: S = U K U^T, then the snuggle among the 24 equivalent (U, k).
-  const SpectralResult<Scalar> spectral = spectralDecompose(d.S, options.spectral);
+  SpectralResult<Scalar> spectral = spectralDecompose(d.S, options.spectral);
+  // A converged polar factor makes S positive semidefinite up to rounding (|k_i| <= a few eps ||X||).
+  // A clearly negative k means det X was below its own rounding error (a nearly rank-deficient X
+  // whose cofactors cancelled) and Newton converged to the wrong hand: rebuild Q by the
+  // rank-deficient construction instead (status singular, a valid hand-consistent choice).
+  const Scalar indefinite = -Scalar(64) * std::numeric_limits<Scalar>::epsilon() * frobeniusNorm(d.X);
+  if (polar.status == DecomposeStatus::ok && std::min({spectral.k.x, spectral.k.y, spectral.k.z}) < indefinite) {
+    PolarOptions recovery = options.polar;
+    recovery.rankDeficientPath = true;
+    polar = polarDecompose(d.X, recovery);
+    adoptPolar(polar);
+    spectral = spectralDecompose(d.S, options.spectral);
+  }
   d.spectralIterations = spectral.iterations;
   const Mat3<Scalar> reference = options.snuggleReference ? Mat3<Scalar>(*options.snuggleReference) : identity3<Scalar>();
-  const SnuggleResult<Scalar> snug = snuggle(spectral.U, spectral.k, reference);
+  const SnuggleResult<Scalar> snug =
+      snuggle(spectral.U, spectral.k, reference, options.candidateAngles ? SnuggleAngles::all : SnuggleAngles::chosen);
   d.U = snug.U;
   d.k = snug.k;
   d.K = Mat3<Scalar>(Scalar(1));
   for (int i = 0; i < 3; ++i) d.K[i][i] = d.k[i];
   d.Ut = glm::transpose(d.U);
   d.snuggleIndex = snug.index;
-  d.snuggleAngleRad = snug.candidateAnglesRad[snug.index];
+  d.snuggleAngleRad = snug.angleRad;
   d.snuggleCandidateAnglesRad = snug.candidateAnglesRad;
 
-  // Residuals.
-  const Mat3<Scalar> identity = identity3<Scalar>();
-  const Scalar normX = frobeniusNorm(d.X);
-  const Mat3<Scalar> rebuilt = d.F * d.R * d.U * d.K * d.Ut;
-  d.residuals.reconstruction = normX > Scalar(0) ? frobeniusNorm(d.X - rebuilt) / normX : frobeniusNorm(rebuilt);
-  d.residuals.orthogonality = std::max(frobeniusNorm(glm::transpose(d.R) * d.R - identity),
-                                       frobeniusNorm(d.Ut * d.U - identity));
-  const Mat3<Scalar> qtx = glm::transpose(d.Q) * d.X;
-  d.residuals.symmetry = normX > Scalar(0) ? frobeniusNorm(qtx - glm::transpose(qtx)) / (Scalar(2) * normX) : Scalar(0);
+  // Residuals (optional).
+  if (options.computeResiduals) {
+    const Mat3<Scalar> identity = identity3<Scalar>();
+    const Scalar normX = frobeniusNorm(d.X);
+    const Mat3<Scalar> rebuilt = d.F * d.R * d.U * d.K * d.Ut;
+    d.residuals.reconstruction = normX > Scalar(0) ? frobeniusNorm(d.X - rebuilt) / normX : frobeniusNorm(rebuilt);
+    d.residuals.orthogonality = std::max(frobeniusNorm(glm::transpose(d.R) * d.R - identity),
+                                         frobeniusNorm(d.Ut * d.U - identity));
+    const Mat3<Scalar> qtx = glm::transpose(d.Q) * d.X;
+    d.residuals.symmetry = normX > Scalar(0) ? frobeniusNorm(qtx - glm::transpose(qtx)) / (Scalar(2) * normX) : Scalar(0);
+  } else {
+    const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
+    d.residuals = {nan, nan, nan};
+  }
 
   // Status, highest priority first.
-  if (polar.status == DecomposeStatus::not_finite || !allPartsFinite(d))
-    return identityParts<Scalar>(DecomposeStatus::not_finite);
+  if (polar.status == DecomposeStatus::not_finite) return identityParts<Scalar>(DecomposeStatus::not_finite);
+  // The input was finite: a non-finite part means a capped iterate overflowed, i.e. not converged.
+  if (!allPartsFinite(d, options.computeResiduals)) return identityParts<Scalar>(DecomposeStatus::not_converged);
   if (polar.status == DecomposeStatus::singular)
     d.status = DecomposeStatus::singular;
   else if (!polar.converged || !spectral.converged)

@@ -21,6 +21,11 @@ struct AffineOptions {
   /// Rotation the stretch frame U is snuggled towards; nullopt = identity (Shoemake's snuggle).
   /// Pass the previous frame's U for the frame-to-frame variant.
   std::optional<Mat3<double>> snuggleReference;
+  /// Fill AffineDecomposition::residuals (5 extra matrix products and norms). Off: they are NaN.
+  bool computeResiduals = true;
+  /// Fill snuggleCandidateAnglesRad with all 24 angles (24 atan2). Off: they are NaN (snuggleIndex
+  /// and snuggleAngleRad are always filled). The hierarchy policies turn both off.
+  bool candidateAngles = true;
 };
 
 /// Every factor of M = T F R U K U^T, plus diagnostics.
@@ -43,8 +48,8 @@ template <class Scalar> struct AffineDecomposition {
   int spectralIterations;  // Jacobi sweeps or QR steps
   int snuggleIndex;        // 0..23, see snuggleCandidate
   Scalar snuggleAngleRad;  // angle of reference^T U
-  std::array<Scalar, kSnuggleCandidateCount> snuggleCandidateAnglesRad;
-  struct {
+  std::array<Scalar, kSnuggleCandidateCount> snuggleCandidateAnglesRad;  // NaN unless options.candidateAngles
+  struct {                  // all NaN unless options.computeResiduals
     Scalar reconstruction;  // ||X - F R U K U^T||_F / ||X||_F (0 when X == 0)
     Scalar orthogonality;   // max(||R^T R - I||_F, ||U^T U - I||_F)
     Scalar symmetry;        // ||Q^T X - X^T Q||_F / (2 ||X||_F): how far Q is from the true polar factor
@@ -62,8 +67,10 @@ template <class Scalar> struct AffineDecomposition {
 /// Degenerate input: any NaN/Inf gives status not_finite with t = 0 and identity factors (k = 1);
 ///   a numerically rank-deficient linear part gives status singular with finite factors
 ///   (R, U rotations; k >= 0 with zeros; still M = T F R U K U^T); an iteration cap gives
-///   not_converged. An ok result never contains a NaN (a non-finite intermediate demotes it to
-///   not_finite with identity factors).
+///   not_converged. An ok result never contains a NaN in a field it was asked to compute (a
+///   non-finite intermediate from finite input, e.g. an overflowing capped Newton iterate, demotes
+///   it to not_converged with identity factors); the fields switched
+///   off by options.computeResiduals / options.candidateAngles are NaN.
 /// See also recompose, recomposeShearFree, toShoemake.
 template <class Scalar> AffineDecomposition<Scalar> affineDecompose(const Mat4<Scalar>& m, const AffineOptions& options = {});
 

@@ -43,36 +43,73 @@ template <class Scalar> int binaryExponent(Scalar x) {
   return e;
 }
 
-/// m * 2^exponent, entry by entry. Exact (barring under/overflow), so rescaling never adds error;
-/// ldexp also reaches exponents whose power of two itself would not be representable.
+/// 2^e as a constant expression, for |e| small enough that 2^e is a normal number.
+template <class Scalar> constexpr Scalar exactPow2(int e) {
+  Scalar p(1);
+  for (; e > 0; --e) p *= Scalar(2);
+  for (; e < 0; ++e) p /= Scalar(2);
+  return p;
+}
+
+/// m * 2^exponent. Exact (barring under/overflow), so rescaling never adds error. When 2^exponent
+/// is itself a normal number (|exponent| <= max_exponent - 2, e.g. |e| <= 126 in float) it is one
+/// multiplication per entry by that exact power of two (identical results: a product by 2^e is
+/// exact whenever ldexp's is); otherwise entry-wise ldexp, which also reaches exponents whose power
+/// of two is not representable.
 template <class Scalar> Mat3<Scalar> scaledByPow2(const Mat3<Scalar>& m, int exponent) {
+  constexpr int kDirect = std::numeric_limits<Scalar>::max_exponent - 2;
+  if (exponent >= -kDirect && exponent <= kDirect) return m * std::ldexp(Scalar(1), exponent);
   Mat3<Scalar> out;
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) out[c][r] = std::ldexp(m[c][r], exponent);
   return out;
 }
 
-/// Frobenius norm sqrt(sum m_ij^2), computed on the rescaled matrix so that entries near 1e30 in
-/// float (whose squares overflow) or near 1e-30 (whose squares underflow) still give a norm.
+/// The range of largest entries for which 3x3 products, squares and cofactors need no rescaling:
+/// [2^(min_exponent / 8), 2^(max_exponent / 8)], i.e. [2^-15, 2^16] in float, [2^-127, 2^128] in
+/// double. Squares of entries there stay within [2^-30, 2^32] (float) and cubes within [2^-45, 2^48],
+/// far from under/overflow (2^-126 .. 2^128), so rescaling by a power of two would change nothing.
+template <class Scalar> bool inUnscaledRange(Scalar big) {
+  constexpr Scalar low = exactPow2<Scalar>(std::numeric_limits<Scalar>::min_exponent / 8);
+  constexpr Scalar high = exactPow2<Scalar>(std::numeric_limits<Scalar>::max_exponent / 8);
+  return big >= low && big <= high;
+}
+
+/// Frobenius norm sqrt(sum m_ij^2). When the largest entry is in inUnscaledRange it is computed
+/// directly: the power-of-two rescaling below is exact, so this gives the same value except, at
+/// most in the last bit, when some entry is below ~2^-48 of the largest (its square is then
+/// subnormal on one path only, a change far below eps relative). Otherwise it is computed on the
+/// rescaled matrix so that entries near 1e30 in float (whose squares overflow) or near 1e-30
+/// (whose squares underflow) still give a norm.
 template <class Scalar> Scalar frobeniusNorm(const Mat3<Scalar>& m) {
   const Scalar big = maxAbs(m);
   if (!(big > Scalar(0)) || !std::isfinite(big)) return big;
+  auto sumOfSquares = [](const Mat3<Scalar>& a) {
+    Scalar sum(0);
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) sum += a[c][r] * a[c][r];
+    return sum;
+  };
+  if (inUnscaledRange(big)) return std::sqrt(sumOfSquares(m));
   const int e = binaryExponent(big);
-  Scalar sum(0);
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) {
-      const Scalar v = std::ldexp(m[c][r], -e);
-      sum += v * v;
-    }
-  return std::ldexp(std::sqrt(sum), e);
+  return std::ldexp(std::sqrt(sumOfSquares(scaledByPow2(m, -e))), e);
 }
 
 /// Inverse of m through the adjugate, computed on the power-of-two-normalised matrix so that the
-/// determinant neither under- nor overflows for any finite well-conditioned m.
+/// determinant neither under- nor overflows for any finite well-conditioned m. When the largest
+/// entry is in inUnscaledRange the normalisation is skipped (the determinant and cofactors cannot
+/// under/overflow there except for nearly singular m, which fails the same tests either way; both
+/// paths give the same values up to the same last-bit subnormal caveat as frobeniusNorm).
 /// Returns false (and leaves `inverse` unspecified) if the determinant is 0 or the result is not finite.
 template <class Scalar> bool tryInverse(const Mat3<Scalar>& m, Mat3<Scalar>& inverse) {
   const Scalar big = maxAbs(m);
   if (!(big > Scalar(0)) || !std::isfinite(big)) return false;
+  if (inUnscaledRange(big)) {
+    const Scalar det = glm::determinant(m);
+    if (!(det != Scalar(0)) || !std::isfinite(det)) return false;
+    inverse = glm::inverse(m);
+    return allFinite(inverse);
+  }
   const int e = binaryExponent(big);
   const Mat3<Scalar> normalised = scaledByPow2(m, -e);
   const Scalar det = glm::determinant(normalised);

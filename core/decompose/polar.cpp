@@ -73,13 +73,23 @@ template <class Scalar> PolarResult<Scalar> polarDecompose(const Mat3<Scalar>& x
     return out;
   }
 
+  if (options.rankDeficientPath) {
+    rankDeficientPolar(x, out);
+    return out;
+  }
+
   // Phase 1: conditioning test on the normalised matrix.
   const Scalar big = maxAbs(x);
   Scalar rcond(0);
+  Mat3<Scalar> xn = x, xnInv;
+  Scalar xnNorm(0), xnInvNorm(0);
   if (big > Scalar(0)) {
-    const Mat3<Scalar> xn = scaledByPow2(x, -binaryExponent(big));
-    Mat3<Scalar> xnInv;
-    if (tryInverse(xn, xnInv)) rcond = Scalar(1) / (frobeniusNorm(xn) * frobeniusNorm(xnInv));
+    xn = scaledByPow2(x, -binaryExponent(big));
+    if (tryInverse(xn, xnInv)) {
+      xnNorm = frobeniusNorm(xn);
+      xnInvNorm = frobeniusNorm(xnInv);
+      rcond = Scalar(1) / (xnNorm * xnInvNorm);
+    }
   }
   if (!(rcond > Scalar(kSingularRcondEps) * eps)) {
     rankDeficientPolar(x, out);
@@ -87,30 +97,44 @@ template <class Scalar> PolarResult<Scalar> polarDecompose(const Mat3<Scalar>& x
   }
 
   // Phase 2: Newton iteration, plain or scaled (Higham 1986).
-  Mat3<Scalar> q = x;
-  if (options.keepIterates) out.iterates.push_back(q);
+  // Scaled Newton is scale-invariant (g Q and Q^-T / g do not change when Q is multiplied by a
+  // constant), so it starts from the normalised xn: Q_1 is the same as from X, every iterate is
+  // well scaled, and no inverse needs rescaling (for X near the float subnormal range, X^-1 itself
+  // would overflow). Q_0 = X still: the first step is measured from X. Plain Newton is not
+  // scale-invariant and runs on X as given.
+  // Phase 1 already inverted xn and took both norms: the scaled first step reuses them, and every
+  // later step reuses ||Q_i||_F from the previous step's stopping test (same values, not recomputed).
   bool scaling = options.method == PolarMethod::scaled;
+  Mat3<Scalar> q = scaling ? xn : x;
+  Mat3<Scalar> qInv = xnInv;
+  Scalar qNorm = xnNorm, qInvNorm = xnInvNorm;
+  bool haveInverse = scaling;
+  if (options.keepIterates) out.iterates.push_back(x);
   Scalar previousStep = std::numeric_limits<Scalar>::infinity();
   while (out.iterations < options.maxIterations) {
-    Mat3<Scalar> qInv;
-    if (!tryInverse(q, qInv)) {  // cannot happen for an X that passed Phase 1; guard anyway
-      out.iterates.clear();
-      out.stepNorms.clear();
-      out.iterations = 0;
-      rankDeficientPolar(x, out);
-      return out;
+    if (!haveInverse) {
+      if (!tryInverse(q, qInv)) {  // cannot happen for an X that passed Phase 1; guard anyway
+        out.iterates.clear();
+        out.stepNorms.clear();
+        out.iterations = 0;
+        rankDeficientPolar(x, out);
+        return out;
+      }
+      if (scaling) qInvNorm = frobeniusNorm(qInv);
     }
+    haveInverse = false;
     Mat3<Scalar> next;
     if (scaling) {
       // sqrt of each norm separately: their ratio under/overflows in float for |x| ~ 1e+-30.
-      const Scalar g = std::sqrt(frobeniusNorm(qInv)) / std::sqrt(frobeniusNorm(q));
+      const Scalar g = std::sqrt(qInvNorm) / std::sqrt(qNorm);
       next = (q * g + glm::transpose(qInv) / g) * Scalar(0.5);
     } else {
       next = (q + glm::transpose(qInv)) * Scalar(0.5);
     }
-    const Scalar step = frobeniusNorm(next - q);
+    const Scalar step = frobeniusNorm(next - (out.iterations == 0 ? x : q));  // ||Q_{i+1} - Q_i||
     const Scalar size = frobeniusNorm(next);
     q = next;
+    qNorm = size;
     ++out.iterations;
     if (options.keepIterates) {
       out.iterates.push_back(q);

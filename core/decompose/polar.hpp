@@ -33,6 +33,10 @@ struct PolarOptions {
   int maxIterations = 20;
   /// Record Q_0 = X, Q_1, ..., Q_n and the step norms ||Q_{i+1} - Q_i||_F (for the explorer).
   bool keepIterates = false;
+  /// Skip Newton and build Q by the rank-deficient construction (status singular). affineDecompose
+  /// sets it when Newton's stretch S comes out indefinite: then det X was below its own rounding
+  /// error, so the hand Newton converged to is not trustworthy.
+  bool rankDeficientPath = false;
 };
 
 /// The factors of X = Q S and how the iteration went.
@@ -60,7 +64,9 @@ template <class Scalar> struct PolarResult {
 ///   orthogonal Q is ~9 entries x ~3 eps (cofactors, the 1/det division and the average) ~ 16 eps ||Q||_F
 ///   (||Q||_F = sqrt 3), so 64 eps passes reliably, and because the step is quadratic the error of
 ///   Q_{i+1} is then ~step^2, far below eps. Also stops if the step stops shrinking once below
-///   sqrt(eps) ||Q|| (the rounding floor was reached). Plain Newton runs on X as given (it is not
+///   sqrt(eps) ||Q|| (the rounding floor was reached). Scaled Newton iterates from the power-of-two-
+///   normalised X (it is scale-invariant, so Q_1 is the same; ||Q_1 - Q_0|| is still measured from
+///   Q_0 = X), which keeps every iterate well scaled. Plain Newton runs on X as given (it is not
 ///   scale-invariant), with each inverse computed on a rescaled copy so it never under/overflows.
 /// Phase 3 (rank-deficient path; an eigen-decomposition variant of Shoemake's rank-2/rank-1 cases,
 ///   Graphics Gems IV "Polar matrix decomposition"): X^T X = V diag(s^2) V^T by Jacobi, sorted

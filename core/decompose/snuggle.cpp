@@ -14,6 +14,16 @@ constexpr int kEvenSigns[4][3] = {{1, 1, 1}, {-1, -1, 1}, {-1, 1, -1}, {1, -1, -
 
 bool validIndex(int index) { return index >= 0 && index < kSnuggleCandidateCount; }
 
+// m C_i without a matrix product: column j of m C_i is sign_j * column perm[j] of m (exactly what
+// the product computes, since every other term is a product with 0).
+template <class Scalar> Mat3<Scalar> timesCandidate(const Mat3<Scalar>& m, int index) {
+  const int order = index / 4;
+  const Scalar flip = kEvenPermutation[order] ? Scalar(1) : Scalar(-1);
+  Mat3<Scalar> out;
+  for (int j = 0; j < 3; ++j) out[j] = m[kPermutations[order][j]] * (Scalar(kEvenSigns[index % 4][j]) * flip);
+  return out;
+}
+
 }  // namespace
 
 std::array<int, 3> snuggleCandidatePermutation(int index) {
@@ -40,23 +50,39 @@ template <class Scalar> Scalar rotationAngle(const Mat3<Scalar>& d) {
 }
 
 template <class Scalar>
-SnuggleResult<Scalar> snuggle(const Mat3<Scalar>& u, const Vec3<Scalar>& k, const Mat3<Scalar>& reference) {
-  // 16 eps rad: the angle of a product of two rotations is computed to a few eps; differences below
-  // that are ties (e.g. both in-plane choices at exactly 45 degrees) and go to the lowest index.
-  const Scalar tieTol = Scalar(16) * std::numeric_limits<Scalar>::epsilon();
-  SnuggleResult<Scalar> out{};
-  const Mat3<Scalar> referenceT = glm::transpose(reference);
+SnuggleResult<Scalar> snuggle(const Mat3<Scalar>& u, const Vec3<Scalar>& k, const Mat3<Scalar>& reference,
+                              SnuggleAngles angles) {
+  // 8 eps in trace: each candidate trace is a sum of three entries of D (|sum| <= 3), rounded twice,
+  // so two traces that are equal in exact arithmetic differ by <= 4 eps; 8 eps treats those as ties
+  // (e.g. both in-plane choices at exactly 45 degrees) and gives them to the lowest index, while a
+  // chosen trace is never more than 8 + 4 = 12 eps below the best one.
+  const Scalar tieTol = Scalar(8) * std::numeric_limits<Scalar>::epsilon();
+  const Mat3<Scalar> d = glm::transpose(reference) * u;  // D C_i = reference^T U C_i
   int best = 0;
+  Scalar bestTrace = std::numeric_limits<Scalar>::quiet_NaN();
   for (int i = 0; i < kSnuggleCandidateCount; ++i) {
-    out.candidateAnglesRad[i] = rotationAngle(referenceT * (u * snuggleCandidate<Scalar>(i)));
-    if (out.candidateAnglesRad[i] < out.candidateAnglesRad[best] - tieTol ||
-        (std::isnan(out.candidateAnglesRad[best]) && !std::isnan(out.candidateAnglesRad[i])))
+    // tr(D C_i) = sum_j (D C_i)(j, j) = sum_j sign_j D(j, perm[j]); glm is m[column][row].
+    const int order = i / 4;
+    const int* perm = kPermutations[order];
+    const int flip = kEvenPermutation[order] ? 1 : -1;
+    const int* sign = kEvenSigns[i % 4];
+    const Scalar trace = Scalar(sign[0] * flip) * d[perm[0]][0] + Scalar(sign[1] * flip) * d[perm[1]][1] +
+                         Scalar(sign[2] * flip) * d[perm[2]][2];
+    if (trace > bestTrace + tieTol || (std::isnan(bestTrace) && !std::isnan(trace))) {
       best = i;
+      bestTrace = trace;
+    }
   }
+  SnuggleResult<Scalar> out{};
   out.index = best;
-  out.U = u * snuggleCandidate<Scalar>(best);
+  out.U = timesCandidate(u, best);
   const std::array<int, 3> perm = snuggleCandidatePermutation(best);
   out.k = Vec3<Scalar>(k[perm[0]], k[perm[1]], k[perm[2]]);
+  out.angleRad = rotationAngle(timesCandidate(d, best));
+  if (angles == SnuggleAngles::all)
+    for (int i = 0; i < kSnuggleCandidateCount; ++i) out.candidateAnglesRad[i] = rotationAngle(timesCandidate(d, i));
+  else
+    out.candidateAnglesRad.fill(std::numeric_limits<Scalar>::quiet_NaN());
   return out;
 }
 
@@ -64,7 +90,7 @@ template Mat3<float> snuggleCandidate<float>(int);
 template Mat3<double> snuggleCandidate<double>(int);
 template float rotationAngle(const Mat3<float>&);
 template double rotationAngle(const Mat3<double>&);
-template SnuggleResult<float> snuggle(const Mat3<float>&, const Vec3<float>&, const Mat3<float>&);
-template SnuggleResult<double> snuggle(const Mat3<double>&, const Vec3<double>&, const Mat3<double>&);
+template SnuggleResult<float> snuggle(const Mat3<float>&, const Vec3<float>&, const Mat3<float>&, SnuggleAngles);
+template SnuggleResult<double> snuggle(const Mat3<double>&, const Vec3<double>&, const Mat3<double>&, SnuggleAngles);
 
 }  // namespace skewlab

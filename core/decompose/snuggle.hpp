@@ -22,29 +22,39 @@ template <class Scalar> Mat3<Scalar> snuggleCandidate(int index);
 /// eigenvalues k'[j] = k[perm[j]]. Out-of-range index gives {0, 1, 2}.
 std::array<int, 3> snuggleCandidatePermutation(int index);
 
-/// The chosen variant and every candidate's distance from the reference.
+/// Which candidate angles snuggle computes: only the chosen one (cheap: one atan2) or all 24
+/// (the explorer's table; 24 atan2 and 24 matrix products).
+enum class SnuggleAngles { chosen, all };
+
+/// The chosen variant and its distance from the reference (and, when asked, every candidate's).
 template <class Scalar> struct SnuggleResult {
   Mat3<Scalar> U;                                  // U C_index
   Vec3<Scalar> k;                                  // k permuted like U's columns
   int index;                                       // 0..23, the chosen candidate
-  std::array<Scalar, kSnuggleCandidateCount> candidateAnglesRad;  // angle(reference^T U C_i), in [0, pi]
+  Scalar angleRad;                                 // angle(reference^T U C_index), in [0, pi]; always filled
+  /// angle(reference^T U C_i), in [0, pi], filled only for SnuggleAngles::all; all NaN otherwise.
+  std::array<Scalar, kSnuggleCandidateCount> candidateAnglesRad;
 };
 
 /// Chooses the eigen-decomposition variant whose U is closest to `reference`.
 ///   U_i = U C_i,  k_i = P_i^T k,  U_i diag(k_i) U_i^T = U diag(k) U^T for every i;
 ///   angle_i = rotation angle of D_i = reference^T U_i (the relative rotation taking reference to U_i,
 ///   expressed in reference's frame; same angle as U_i reference^T), computed as
-///   atan2(|vee(D - D^T)| / 2, (trace D - 1) / 2), accurate near 0 and pi unlike acos;
-///   index = argmin angle_i, ties within 16 eps rad going to the lowest index (so repeated
-///   eigenvalues give the same, stable choice every call).
+///   atan2(|vee(D - D^T)| / 2, (trace D - 1) / 2), accurate near 0 and pi unlike acos.
+///   The choice needs no angle: trace D_i = 1 + 2 cos(angle_i) decreases with the angle, and with
+///   D = reference^T U it is the signed sum of three entries of D, sum_j sign_j D(row j, column
+///   perm_i[j]). index = argmax trace D_i, ties within 8 eps in trace going to the lowest index (so
+///   repeated eigenvalues and exact ties such as 45 degrees give the same, stable choice every call).
+///   Only the winner's angle is computed, unless `angles` is SnuggleAngles::all.
 /// reference = identity is Shoemake's snuggle; reference = the previous frame's U is the
 /// frame-to-frame (temporal) variant.
-/// Preconditions: U and reference are rotations (det +1). Degenerate input: NaN angles never win,
+/// Preconditions: U and reference are rotations (det +1). Degenerate input: NaN traces never win,
 /// so NaN input gives index 0.
 /// See also spectralDecompose, affineDecompose, snuggleCandidate.
 template <class Scalar>
 SnuggleResult<Scalar> snuggle(const Mat3<Scalar>& u, const Vec3<Scalar>& k,
-                              const Mat3<Scalar>& reference = Mat3<Scalar>(Scalar(1)));
+                              const Mat3<Scalar>& reference = Mat3<Scalar>(Scalar(1)),
+                              SnuggleAngles angles = SnuggleAngles::all);
 
 /// Rotation angle in [0, pi] of a rotation matrix, atan2(|vee(D - D^T)| / 2, (trace D - 1) / 2).
 /// Precondition: D orthogonal with det +1 (for others the value is only a similarity measure).

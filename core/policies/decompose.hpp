@@ -6,6 +6,7 @@
 #include "../policy.hpp"
 
 #include "../decompose/affine.hpp"
+#include "../decompose/batch.hpp"
 
 #include <vector>
 
@@ -24,14 +25,34 @@ template <class Scalar> bool hasNonUniformScale(const Mat4<Scalar>& world);
 
 /// World = parentWorld * local; when the parent's world has non-uniform scale (hasNonUniformScale),
 /// the product is decomposed (affineDecompose, snuggle referenced to identity) and replaced by the
-/// shear-free T R diag(f k) (recomposeShearFree). Descendants inherit the rebuilt matrix. One
-/// front-to-back pass. A product that fails to decompose (status not_finite) is kept as is.
-/// See also TemporalDecomposePolicy, TrsChainPolicy, MatrixChainPolicy.
+/// shear-free T R diag(f k) (recomposeShearFree). Descendants inherit the rebuilt matrix. A product
+/// that fails to decompose (status not_finite) is kept as is.
+/// Evaluation order: level by level (all nodes of depth 0, then depth 1, ...; a node depends only on
+/// its parent, one level up), and the products of one level that need decomposing go through
+/// rebuildShearFreeBatch together, so float hierarchies use the AVX2 kernel when it is available.
+/// With BatchKernel::scalar (and always for double) every node is bit-identical to the front-to-back
+/// per-node loop recomposeShearFree(affineDecompose(parentWorld * local)); with the AVX2 kernel each
+/// rebuilt node differs from that, given the same parent world, only by the kernel's rounding
+/// (batch.hpp; near-ties of the snuggle are decided by the scalar path).
+/// hasNonUniformScale is evaluated once per parent, not once per child.
+/// See also TemporalDecomposePolicy, TrsChainPolicy, MatrixChainPolicy, rebuildShearFreeBatch.
 template <class Scalar> class DecomposePolicy final : public InheritancePolicy<Scalar> {
  public:
   static constexpr std::string_view kName = "decompose";
+  /// kernel: how each level's batch is decomposed (see batch.hpp); automatic picks AVX2 when available.
+  explicit DecomposePolicy(BatchKernel kernel = BatchKernel::automatic) : batch_{kernel} {}
   std::string_view name() const override { return kName; }
   void evaluateInto(const HierarchyT<Scalar>& h, std::span<Mat4<Scalar>> world) override;
+
+ private:
+  BatchOptions batch_;
+  // Scratch reused between evaluations (no state is carried: the result depends on h alone).
+  std::vector<int> depth_;
+  std::vector<std::size_t> levelStart_;  // nodes of depth d are order_[levelStart_[d] .. levelStart_[d + 1])
+  std::vector<NodeIndex> order_;         // node indices sorted by depth, index order within a depth
+  std::vector<signed char> scaleClass_;  // per node as a parent: 0 not yet known, 1 uniform, 2 non-uniform
+  std::vector<NodeIndex> pending_;       // this level's nodes whose product is decomposed
+  std::vector<Mat4<Scalar>> products_;   // their products, rebuilt in place
 };
 
 /// As DecomposePolicy, but each node's snuggle reference is its own stretch rotation U from the
@@ -50,6 +71,7 @@ template <class Scalar> class TemporalDecomposePolicy final : public Inheritance
  private:
   std::vector<Mat3<Scalar>> previousU_;
   std::vector<char> hasPrevious_;  // char, not bool: a plain per-node flag array
+  std::vector<signed char> scaleClass_;  // scratch, as DecomposePolicy's
 };
 
 }  // namespace skewlab

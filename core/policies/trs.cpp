@@ -17,12 +17,20 @@ std::vector<WorldTrs<Scalar>> TrsChainPolicy<Scalar>::worldTransforms(const Hier
 template <class Scalar>
 void TrsChainPolicy<Scalar>::evaluateInto(const HierarchyT<Scalar>& h, std::span<Mat4<Scalar>> world) {
   assert(world.size() == static_cast<std::size_t>(h.size()));
-  // The recurrence needs the parent's P, R, S, not its matrix.
+  // R and S follow the recurrence; the position is the parent's world matrix applied to P_c
+  // (its linear part is R_p diag(S_p), so that is P_p + R_p (S_p ⊙ P_c): one matrix-vector
+  // product instead of a quaternion rotation).
   auto& trs = scratch_;
   trs.resize(static_cast<std::size_t>(h.size()));
   for (NodeIndex i = 0; i < h.size(); ++i) {
     const auto& node = h[i];
-    trs[i] = node.parent == kNoParent ? node.local : accumulateTrs(trs[node.parent], node.local);
+    if (node.parent == kNoParent) {
+      trs[i] = node.local;
+    } else {
+      const WorldTrs<Scalar>& parent = trs[node.parent];
+      trs[i] = {Vec3<Scalar>(world[node.parent] * Vec4<Scalar>(node.local.position, Scalar(1))),
+                parent.rotation * node.local.rotation, parent.scale * node.local.scale};
+    }
     world[i] = toMatrix(trs[i]);
   }
 }

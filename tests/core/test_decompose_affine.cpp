@@ -234,3 +234,38 @@ TEST_CASE_TEMPLATE("temporal snuggle is continuous along sweeps; identity snuggl
     CHECK(identityJumps >= 1);
   }
 }
+
+TEST_CASE_TEMPLATE("affineDecompose options: residuals and candidate angles off change nothing else", Scalar, float,
+                   double) {
+  RandomMatrices rnd(5150);
+  AffineOptions lean;
+  lean.computeResiduals = false;
+  lean.candidateAngles = false;
+  for (int i = 0; i < 500; ++i) {
+    Mat4<double> m(rnd.rotation() * diag3(rnd.logScale(), rnd.logScale(), -rnd.logScale()) * rnd.shear());
+    m[3] = Vec4<double>(rnd.uniform(-5, 5), rnd.uniform(-5, 5), rnd.uniform(-5, 5), 1);
+    const AffineDecomposition<Scalar> full = affineDecompose(Mat4<Scalar>(m));
+    const AffineDecomposition<Scalar> d = affineDecompose(Mat4<Scalar>(m), lean);
+    CHECK((d.status == full.status));
+    CHECK(d.t == full.t);
+    CHECK(d.Q == full.Q);
+    CHECK(d.S == full.S);
+    CHECK(d.R == full.R);
+    CHECK(d.U == full.U);
+    CHECK(d.k == full.k);
+    CHECK(d.f == full.f);
+    CHECK(d.snuggleIndex == full.snuggleIndex);
+    // The winner's angle is always filled, and it is the same entry of the full table.
+    CHECK(d.snuggleAngleRad == full.snuggleAngleRad);
+    CHECK(full.snuggleAngleRad == full.snuggleCandidateAnglesRad[static_cast<std::size_t>(full.snuggleIndex)]);
+    CHECK(std::isnan(d.residuals.reconstruction));
+    CHECK(std::isnan(d.residuals.orthogonality));
+    CHECK(std::isnan(d.residuals.symmetry));
+    CHECK(std::all_of(d.snuggleCandidateAnglesRad.begin(), d.snuggleCandidateAnglesRad.end(),
+                      [](Scalar a) { return std::isnan(a); }));
+    CHECK(std::isfinite(full.residuals.reconstruction));
+    // The chosen candidate is the one of smallest angle (ties within a few eps to the lowest index).
+    const Scalar smallest = *std::min_element(full.snuggleCandidateAnglesRad.begin(), full.snuggleCandidateAnglesRad.end());
+    CHECK(double(full.snuggleAngleRad) <= double(smallest) + 64 * double(kEps<Scalar>));
+  }
+}

@@ -109,6 +109,12 @@ namespace skewlab::test {
 template <class Scalar> Mat3<double> referencePolarFactor(const Mat3<Scalar>& x) {
   using LD = long double;
   Mat3<LD> q(x);
+  // The polar factor of c X is that of X: normalise by a power of two (exact) so that the inverse of
+  // a subnormal X, and the double norms below, cannot overflow.
+  LD big = 0;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) big = std::max(big, std::abs(q[c][r]));
+  if (big > 0 && std::isfinite(big)) q = q * std::ldexp(LD(1), -std::ilogb(big));
   for (int i = 0; i < 60; ++i) {
     const Mat3<LD> inv = glm::inverse(q);
     LD g = 1;

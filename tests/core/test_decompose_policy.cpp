@@ -10,7 +10,11 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
+#include <cstring>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 using namespace skewlab;
 using namespace skewlab::test;
@@ -194,4 +198,115 @@ TEST_CASE("decompose-temporal: reset and a resized hierarchy forget the history"
   HierarchyT<double> bigger = h;
   bigger.add("C", "", TransformT<double>{});
   CHECK(frob(temporal.evaluate(bigger).world[1] - fresh) <= 1e-12);
+}
+
+namespace {
+
+// A random forest: each node's parent is one of the previous 5 nodes (or none, 1 in 8), random
+// rotation, non-uniform scale log-uniform in [0.5, 2] per axis, position in [-3, 3]^3.
+template <class Scalar> HierarchyT<Scalar> randomForest(std::uint64_t seed, int n) {
+  RandomMatrices rnd(seed);
+  HierarchyT<Scalar> h;
+  h.reserve(n);
+  for (int i = 0; i < n; ++i) {
+    NodeT<Scalar> node;
+    node.name = "n" + std::to_string(i);
+    node.parent = i == 0 || rnd.uniform(0, 1) < 0.125 ? kNoParent : NodeIndex(i - 1 - int(rnd.uniform(0, 4.999)));
+    if (node.parent < 0) node.parent = kNoParent;
+    node.local.position = Vec3<Scalar>(Vec3<double>(rnd.uniform(-3, 3), rnd.uniform(-3, 3), rnd.uniform(-3, 3)));
+    node.local.rotation = Quat<Scalar>(glm::quat_cast(rnd.rotation()));
+    node.local.scale = Vec3<Scalar>(Vec3<double>(std::exp(rnd.uniform(-0.7, 0.7)), std::exp(rnd.uniform(-0.7, 0.7)),
+                                                 std::exp(rnd.uniform(-0.7, 0.7))));
+    h.add(std::move(node));
+  }
+  return h;
+}
+
+// The decompose policy as it was written before it was batched: front to back, node by node.
+template <class Scalar> std::vector<Mat4<Scalar>> perNodeDecompose(const HierarchyT<Scalar>& h) {
+  std::vector<Mat4<Scalar>> world(static_cast<std::size_t>(h.size()));
+  for (NodeIndex i = 0; i < h.size(); ++i) {
+    const Mat4<Scalar> local = toMatrix(h[i].local);
+    if (h[i].parent == kNoParent) {
+      world[i] = local;
+      continue;
+    }
+    world[i] = world[h[i].parent] * local;
+    if (!hasNonUniformScale(world[h[i].parent])) continue;
+    const AffineDecomposition<Scalar> d = affineDecompose(world[i]);
+    if (d.status != DecomposeStatus::not_finite) world[i] = recomposeShearFree(d);
+  }
+  return world;
+}
+
+}  // namespace
+
+TEST_CASE_TEMPLATE("decompose policy, scalar kernel: bit-identical to the per-node front-to-back loop", Scalar, float,
+                   double) {
+  // Level order changes only the order in which independent nodes are computed, so with the scalar
+  // kernel (and always for double) every node must be the same to the bit.
+  for (std::uint64_t seed : {11u, 12u, 13u}) {
+    const HierarchyT<Scalar> h = randomForest<Scalar>(seed, 3000);
+    const std::vector<Mat4<Scalar>> expected = perNodeDecompose(h);
+    DecomposePolicy<Scalar> policy(BatchKernel::scalar);
+    const std::vector<Mat4<Scalar>> got = policy.evaluate(h).world;
+    REQUIRE(got.size() == expected.size());
+    int mismatches = 0;
+    for (std::size_t i = 0; i < got.size(); ++i)
+      if (std::memcmp(&got[i], &expected[i], sizeof got[i]) != 0) ++mismatches;
+    CHECK(mismatches == 0);
+    // The automatic kernel for double is the scalar one.
+    if constexpr (std::is_same_v<Scalar, double>) {
+      const std::vector<Mat4<double>> automatic = DecomposePolicy<double>().evaluate(h).world;
+      CHECK(std::memcmp(automatic.data(), expected.data(), expected.size() * sizeof expected[0]) == 0);
+    }
+  }
+}
+
+TEST_CASE("decompose policy, automatic (AVX2) kernel: each node within the batch tolerance of the scalar rebuild") {
+  // Given the policy's own parent world, node i must be recomposeShearFree(affineDecompose(parent *
+  // local)) up to the batch kernel's stated bound (test_decompose_batch.cpp): ||d rebuilt||_F <=
+  // 32 eps (kappa_p + 1) ||X||_F, kappa_p = s1 / (s2 + s3); nodes under uniform parents are the plain
+  // product, bit for bit. Snuggle near-ties (best two candidate angles within 1e-3 rad) may pick
+  // either candidate and are skipped, as there.
+  constexpr double eps = double(std::numeric_limits<float>::epsilon());
+  const HierarchyT<float> h = randomForest<float>(21u, 20000);
+  const std::vector<Mat4<float>> world = DecomposePolicy<float>().evaluate(h).world;
+  int rebuilt = 0, ties = 0, far = 0, plainMismatch = 0;
+  double worst = 0;
+  for (NodeIndex i = 0; i < h.size(); ++i) {
+    const Mat4<float> local = toMatrix(h[i].local);
+    if (h[i].parent == kNoParent) {
+      if (world[i] != local) ++plainMismatch;
+      continue;
+    }
+    const Mat4<float> product = world[h[i].parent] * local;
+    if (!hasNonUniformScale(world[h[i].parent])) {
+      if (std::memcmp(&world[i], &product, sizeof product) != 0) ++plainMismatch;
+      continue;
+    }
+    ++rebuilt;
+    const AffineDecomposition<float> d = affineDecompose(product);
+    std::array<double, kSnuggleCandidateCount> angles{};
+    for (int c = 0; c < kSnuggleCandidateCount; ++c) angles[static_cast<std::size_t>(c)] = d.snuggleCandidateAnglesRad[static_cast<std::size_t>(c)];
+    std::sort(angles.begin(), angles.end());
+    if (angles[1] - angles[0] < 1e-3) {
+      ++ties;
+      continue;
+    }
+    double s[3] = {std::abs(double(d.k.x)), std::abs(double(d.k.y)), std::abs(double(d.k.z))};
+    std::sort(s, s + 3);
+    const double kappa = s[2] / (s[0] + s[1]);
+    const double err = frob(Mat4<double>(world[i]) - Mat4<double>(recomposeShearFree(d))) /
+                       (eps * (kappa + 1) * frob(Mat3<double>(linearPart(product))));
+    worst = std::max(worst, err);
+    if (!(err <= 32)) ++far;
+  }
+  MESSAGE("decompose policy (automatic kernel): " << rebuilt << " rebuilt nodes, " << ties
+                                                  << " snuggle near-ties skipped, worst |d rebuilt| / (eps (kappa_p + 1) |X|) = "
+                                                  << worst);
+  CHECK(rebuilt > 10000);
+  CHECK(plainMismatch == 0);
+  CHECK(far == 0);
+  CHECK(ties <= rebuilt / 200);
 }

@@ -174,3 +174,42 @@ TEST_CASE("policy catalogue lists chain and trs and makes them by name") {
   CHECK_FALSE(makePolicy<double>("no-such-policy"));
   CHECK_THROWS_AS(evaluateWorld(Hierarchy{}, "no-such-policy"), std::invalid_argument);
 }
+
+TEST_CASE("hierarchy name index: find, rename and reserve keep names unique and lookups right") {
+  Hierarchy h;
+  h.reserve(1000);
+  for (int i = 0; i < 1000; ++i) h.add("n" + std::to_string(i), i == 0 ? "" : "n" + std::to_string(i - 1), Transform{});
+  REQUIRE(h.size() == 1000);
+  for (int i = 0; i < 1000; i += 37) CHECK(h.find("n" + std::to_string(i)) == std::optional<NodeIndex>(i));
+  CHECK_FALSE(h.find("n1000"));
+  h.rename(5, "five");
+  CHECK(h[5].name == "five");
+  CHECK(h.find("five") == std::optional<NodeIndex>(5));
+  CHECK_FALSE(h.find("n5"));
+  h.add("n5", "five", Transform{});  // the old name is free again
+  CHECK(h.find("n5") == std::optional<NodeIndex>(1000));
+  CHECK(h[1000].parent == 5);
+  h.rename(5, "five");  // to its own name: a no-op
+  CHECK(h.find("five") == std::optional<NodeIndex>(5));
+  CHECK_THROWS_AS(h.rename(5, "n6"), HierarchyError);  // taken
+  CHECK_THROWS_AS(h.rename(5, ""), HierarchyError);
+  CHECK_THROWS_AS(h.rename(-1, "x"), HierarchyError);
+  CHECK_THROWS_AS(h.rename(h.size(), "x"), HierarchyError);
+  CHECK(h.find("five") == std::optional<NodeIndex>(5));  // failed renames change nothing
+  CHECK(h[5].name == "five");
+  // Copies and casts carry the index.
+  const Hierarchy copy = h;
+  CHECK(copy.find("five") == std::optional<NodeIndex>(5));
+  const HierarchyT<double> d = h.cast<double>();
+  CHECK(d.find("five") == std::optional<NodeIndex>(5));
+  CHECK(d.find("n999") == std::optional<NodeIndex>(999));
+}
+
+TEST_CASE("hierarchy: building 200000 nodes through add() is linear (name index, not a scan)") {
+  // With the old linear find this is ~2e10 string comparisons (minutes); with the index, well under 1 s.
+  Hierarchy h;
+  h.reserve(200000);
+  for (int i = 0; i < 200000; ++i) h.add("n" + std::to_string(i), "", Transform{});
+  CHECK(h.size() == 200000);
+  CHECK(h.find("n199999") == std::optional<NodeIndex>(199999));
+}

@@ -1,0 +1,304 @@
+// Adversarial matrices for affineDecompose (issue 7): ~1,000,000 matrices (Release; 200,000 in Debug,
+// see kTotal) from nasty families, in float and double, each checked against the contract in
+// tests/fuzz/decompose_invariants.hpp (finite parts, iteration caps, statuses, rotations, the
+// reconstruction bound, the hand). Counts per family and status are printed (MESSAGE) for CI logs.
+// The "regression" cases at the end are minimal reproducers of bugs found by fuzzing; they fail until
+// core/decompose is fixed (see the issue 7 report for the fixes).
+#include "test_decompose_helpers.hpp"
+
+#include "../fuzz/decompose_invariants.hpp"
+
+#include <doctest/doctest.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <string>
+
+using namespace skewlab;
+using namespace skewlab::test;
+
+namespace {
+
+// Total matrices over both scalar types and all families. Debug (no NDEBUG) is ~8x slower than
+// Release (glm unoptimised); 200,000 keeps the Debug run near 30 s on a loaded 2-core machine.
+#ifdef NDEBUG
+constexpr int kTotal = 1'000'000;
+constexpr const char* kBuild = "Release";
+#else
+constexpr int kTotal = 200'000;
+constexpr const char* kBuild = "Debug";
+#endif
+
+enum class Expect { ok, singular, not_finite, ok_or_singular, any };
+
+struct FamilyStats {
+  int count = 0;
+  std::map<std::string, int> statuses;
+  int handChecked = 0, wrongHand = 0, polarChecked = 0, polarFar = 0, knownSubnormal = 0;
+  int maxPolar = 0, maxSpectral = 0;
+  double worstReconPerEps = 0;  // ok results only
+};
+
+template <class Scalar> Mat4<Scalar> affineOf(const Mat3<double>& x, const Vec3<double>& t) {
+  Mat4<double> m(x);
+  m[3] = Vec4<double>(t, 1.0);
+  return Mat4<Scalar>(m);
+}
+
+Mat3<double> signedPermutation(int index, bool mirror) {
+  Mat3<double> p = snuggleCandidate<double>(index);
+  if (mirror) p = -p;
+  return p;
+}
+
+template <class Scalar> const char* typeName() { return sizeof(Scalar) == 4 ? "float" : "double"; }
+
+// One family: makes sample i and says which status is required.
+template <class Scalar> struct Family {
+  const char* name;
+  int weight;  // share of the per-type budget, in percent
+  std::function<Mat4<Scalar>(RandomMatrices&, int)> make;
+  Expect expect;
+};
+
+template <class Scalar> std::vector<Family<Scalar>> families() {
+  const bool isFloat = sizeof(Scalar) == 4;
+  std::vector<Family<Scalar>> f;
+  f.push_back({"rank 0 (X = 0)", 1, [](RandomMatrices& r, int) {
+                 return affineOf<Scalar>(Mat3<double>(0.0), {r.uniform(-9, 9), r.uniform(-9, 9), r.uniform(-9, 9)});
+               }, Expect::singular});
+  // Exactly rank 1 / rank 2: small integers times a power of two, so no rounding anywhere.
+  f.push_back({"rank 1 (exact integers)", 9, [](RandomMatrices& r, int) {
+                 auto ri = [&] { return double(r.uniform(-8, 9) > 0 ? int(r.uniform(1, 9)) : -int(r.uniform(1, 9))); };
+                 const Vec3<double> u(ri(), ri(), ri()), v(ri(), ri(), ri());
+                 const double s = std::ldexp(1.0, int(r.uniform(-60, 60)));
+                 return affineOf<Scalar>(glm::outerProduct(u, v) * s, {1, 2, 3});
+               }, Expect::singular});
+  f.push_back({"rank 2 (exact integers)", 10, [](RandomMatrices& r, int i) {
+                 auto ri = [&] { return double(int(r.uniform(-8, 9))); };
+                 Vec3<double> a(ri(), ri(), ri()), b(ri(), ri(), ri());
+                 if (glm::length(glm::cross(a, b)) == 0) a = {1, 2, 3}, b = {-2, 0, 1};
+                 const Vec3<double> c = a * double(int(r.uniform(-3, 4))) + b * double(int(r.uniform(-3, 4)));
+                 Mat3<double> x;
+                 const int k = i % 3;  // which column is the dependent one
+                 x[k] = c;
+                 x[(k + 1) % 3] = a;
+                 x[(k + 2) % 3] = b;
+                 return affineOf<Scalar>(x * std::ldexp(1.0, int(r.uniform(-60, 60))), {0, 0, 0});
+               }, Expect::singular});
+  // Rotated rank 2 (numerically rank 2 after rounding: either status may come out, the checker's
+  // bounds apply to whichever does).
+  f.push_back({"rank 2 (rotated, s = 1, s2, 0)", 8, [](RandomMatrices& r, int) {
+                 const double s2 = std::pow(10.0, r.uniform(-3, 0));
+                 return affineOf<Scalar>(r.rotation() * diag3(1, s2, 0) * r.rotation(), {0, 1, 0});
+               }, Expect::any});
+  f.push_back({"scales 1e-30 .. 1e30", 12, [](RandomMatrices& r, int i) {
+                 const double s = std::pow(10.0, r.uniform(-30, 30));
+                 const Mat3<double> mirror = i % 2 ? diag3(-1, 1, 1) : Mat3<double>(1.0);
+                 return affineOf<Scalar>(r.rotation() * diag3(r.logScale(), r.logScale(), r.logScale()) * r.shear() * mirror * s,
+                                         {r.uniform(-1, 1), 0, 0});
+               }, Expect::ok});
+  // Subnormal range: a well-conditioned X times 2^-(1..20) denorm_min-spacings above denorm_min.
+  f.push_back({"denormals", 8, [](RandomMatrices& r, int i) {
+                 const double tiny = double(std::numeric_limits<Scalar>::denorm_min()) * std::ldexp(1.0, int(r.uniform(10, 24)));
+                 const Mat3<double> mirror = i % 2 ? diag3(-1, 1, 1) : Mat3<double>(1.0);
+                 return affineOf<Scalar>(r.rotation() * diag3(1, 2, 3) * mirror * tiny, {0, 0, 0});
+               }, Expect::any});
+  f.push_back({"NaN/Inf in one entry", 8, [](RandomMatrices& r, int i) {
+                 Mat4<Scalar> m = affineOf<Scalar>(r.rotation() * diag3(1, 2, 3), {1, 2, 3});
+                 const Scalar bad[3] = {std::numeric_limits<Scalar>::quiet_NaN(), std::numeric_limits<Scalar>::infinity(),
+                                        -std::numeric_limits<Scalar>::infinity()};
+                 const int slot = i % 12;  // the upper 3x4: linear part and translation
+                 m[slot / 3][slot % 3] = bad[(i / 12) % 3];
+                 return m;
+               }, Expect::not_finite});
+  f.push_back({"repeated eigenvalues", 10, [](RandomMatrices& r, int i) {
+                 const double a = r.logScale();
+                 const Mat3<double> k = i % 3 == 0 ? diag3(a, a, a) : i % 3 == 1 ? diag3(a, a, r.logScale()) : diag3(a, r.logScale(), a);
+                 const Mat3<double> u = r.rotation();
+                 return affineOf<Scalar>(r.rotation() * u * k * glm::transpose(u), {0, 0, 1});
+               }, Expect::ok});
+  // Exact signed permutations (every 90/180 degree rotation and its mirror) times a positive
+  // integer diagonal: Q = P, S = D exactly.
+  f.push_back({"exact 90/180 degree rotations", 10, [](RandomMatrices& r, int i) {
+                 const Mat3<double> p = signedPermutation(i % 24, (i / 24) % 2 == 1);
+                 const Mat3<double> d = diag3(double(int(r.uniform(1, 5))), double(int(r.uniform(1, 5))), double(int(r.uniform(1, 5))));
+                 return affineOf<Scalar>(p * d, {0, 0, 0});
+               }, Expect::ok});
+  // Nearly singular: smallest singular value 1e-6 .. 1e-12 (double) or 1e-2 .. 1e-6 (float).
+  f.push_back({isFloat ? "nearly singular (s3 = 1e-2 .. 1e-6)" : "nearly singular (s3 = 1e-6 .. 1e-12)", 24,
+               [isFloat](RandomMatrices& r, int i) {
+                 const double s3 = isFloat ? std::pow(10.0, r.uniform(-6, -2)) : std::pow(10.0, r.uniform(-12, -6));
+                 const Mat3<double> mirror = i % 2 ? diag3(1, 1, -1) : Mat3<double>(1.0);
+                 return affineOf<Scalar>(r.rotation() * diag3(r.logScale(), r.logScale(), s3) * mirror * r.rotation(), {0, 0, 0});
+               }, Expect::ok_or_singular});
+  return f;
+}
+
+template <class Scalar> void runFamilies(int budget) {
+  const double eps = double(kEps<Scalar>);
+  RandomMatrices rnd(sizeof(Scalar) == 4 ? 7001 : 7002);
+  int total = 0;
+  for (const Family<Scalar>& fam : families<Scalar>()) {
+    FamilyStats st;
+    const int n = budget * fam.weight / 100;
+    int failures = 0;
+    for (int i = 0; i < n; ++i) {
+      const Mat4<Scalar> m = fam.make(rnd, i);
+      const AffineDecomposition<Scalar> d = affineDecompose(m);
+      const InvariantReport rep = checkDecomposition(m, d);
+      ++st.count;
+      ++st.statuses[std::string(toString(d.status))];
+      st.maxPolar = std::max(st.maxPolar, d.polarIterations);
+      st.maxSpectral = std::max(st.maxSpectral, d.spectralIterations);
+      st.knownSubnormal += rep.knownSubnormalSingular;
+      bool good = rep.violation == nullptr;
+      switch (fam.expect) {
+        case Expect::ok: good = good && d.status == DecomposeStatus::ok; break;
+        case Expect::singular: good = good && d.status == DecomposeStatus::singular; break;
+        case Expect::not_finite: good = good && d.status == DecomposeStatus::not_finite; break;
+        case Expect::ok_or_singular:
+          good = good && (d.status == DecomposeStatus::ok || d.status == DecomposeStatus::singular);
+          break;
+        case Expect::any: break;
+      }
+      if (d.status == DecomposeStatus::ok) {
+        st.worstReconPerEps = std::max(st.worstReconPerEps, double(rep.reconstruction) / eps);
+        if (rep.handChecked) {
+          ++st.handChecked;
+          // det R = +1 was checked; the hand: f = sign det X (checked by the checker too, counted here).
+          if (d.f != (rep.det > 0 ? Scalar(1) : Scalar(-1))) ++st.wrongHand;
+          // Q against an independent long-double polar factor, on every 16th sample (it costs 60 steps).
+          if (i % 16 == 0) {
+            ++st.polarChecked;
+            const double err = frob(Mat3<double>(d.Q) - referencePolarFactor(Mat3<Scalar>(m)));
+            if (!(err <= (64 + 4 * double(rep.kappa)) * eps)) ++st.polarFar;
+          }
+        }
+      }
+      if (!good && failures++ < 5) {
+        std::string what = std::string(typeName<Scalar>()) + " " + fam.name + " #" + std::to_string(i) + ": status " +
+                           std::string(toString(d.status)) + ", " + (rep.violation ? rep.violation : "unexpected status");
+        char buf[64];
+        for (int c = 0; c < 4; ++c)
+          for (int r = 0; r < 3; ++r) {
+            std::snprintf(buf, sizeof buf, " %.9g", double(m[c][r]));
+            what += buf;
+          }
+        FAIL_CHECK(what);
+      }
+    }
+    total += st.count;
+    std::string line = std::string(typeName<Scalar>()) + " | " + fam.name + " | " + std::to_string(st.count) + " |";
+    for (const auto& [status, count] : st.statuses) line += " " + status + " " + std::to_string(count);
+    line += " | hand checked " + std::to_string(st.handChecked) + ", wrong-handed " + std::to_string(st.wrongHand) +
+            " | Q vs reference " + std::to_string(st.polarChecked) + ", far " + std::to_string(st.polarFar) +
+            " | max polar its " + std::to_string(st.maxPolar) + ", max spectral " + std::to_string(st.maxSpectral) +
+            " | worst ok recon/eps " + std::to_string(st.worstReconPerEps) +
+            (st.knownSubnormal ? " | singular only via the subnormal issue: " + std::to_string(st.knownSubnormal) : "");
+    MESSAGE(line);
+    CHECK(failures == 0);
+    CHECK(st.wrongHand == 0);
+    CHECK(st.polarFar == 0);
+  }
+  const std::string summary = std::string(typeName<Scalar>()) + ": " + std::to_string(total) + " adversarial matrices";
+  MESSAGE(summary);
+}
+
+}  // namespace
+
+TEST_CASE("adversarial matrices: every family, float and double, against the decomposition contract") {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string header = std::string(kBuild) + " build: " + std::to_string(kTotal) + " matrices in total";
+  MESSAGE(header);
+  runFamilies<float>(kTotal / 2);
+  runFamilies<double>(kTotal / 2);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string took = "adversarial matrices took " + std::to_string(seconds) + " s";
+  MESSAGE(took);
+}
+
+// ---- Regression tests: minimal reproducers of bugs found by tests/fuzz (fail until fixed). ----
+
+TEST_CASE_TEMPLATE("regression (issue 7, fuzz): a well-conditioned X in the subnormal range is ok, not singular",
+                   Scalar, float, double) {
+  // Scaled Newton starts from X itself; X^-1 (~1/denorm_min) overflows, tryInverse fails, and the
+  // rank-deficient fallback runs: status singular, and for det X < 0 also f = +1 with k = -s_min.
+  const double tiny = double(std::numeric_limits<Scalar>::denorm_min()) * (1 << 16);
+  const Mat4<Scalar> m = affineOf<Scalar>(diag3(1, 2, -3) * tiny, {0, 0, 0});
+  const AffineDecomposition<Scalar> d = affineDecompose(m);
+  CHECK(toString(d.status) == "ok");
+  CHECK(d.f == Scalar(-1));
+  CHECK(std::min({d.k.x, d.k.y, d.k.z}) >= Scalar(0));
+}
+
+TEST_CASE("regression (issue 7, fuzz): plain Newton capped on a tiny X reports not_converged, not not_finite") {
+  // Plain Newton halves a 1e26 iterate per step; at the cap Q ~ 1e19, R^T R overflows the residuals
+  // in float, and affineDecompose demotes the finite input to not_finite.
+  const Mat4<float> m = affineOf<float>(diag3(7e-26, 2e-27, 6e-26), {0, 0, 0});
+  AffineOptions options;
+  options.polar.method = PolarMethod::newton;
+  const AffineDecomposition<float> d = affineDecompose(m, options);
+  CHECK(toString(d.status) == "not_converged");
+}
+
+// KNOWN BUG, still open (issue 7 note): fixing it needs one-sided (Hestenes) Jacobi on X itself.
+// may_fail keeps it running and reporting its figure without turning CI red.
+TEST_CASE("regression (issue 7, fuzz): the rank-deficient path reconstructs X to working precision" *
+          doctest::may_fail()) {
+  // Numerically rank 2 with spread singular values (1, 1e-6, ~eps): Jacobi on X^T X squares them, so
+  // the eigenvector for 1e-12 is mixed with the null vector by ~eps / 1e-12 and Q S misses X by
+  // ~eps / 1e-6 (measured ~1.5e5 eps) instead of the documented "working precision".
+  RandomMatrices rnd(77);
+  double worst = 0;
+  int singular = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Mat4<double> m = affineOf<double>(rnd.rotation() * diag3(1, 1e-6, 0) * rnd.rotation(), {0, 0, 0});
+    const AffineDecomposition<double> d = affineDecompose(m);
+    if (d.status != DecomposeStatus::singular) continue;
+    ++singular;
+    const Mat3<double> rebuilt = d.F * d.R * d.U * d.K * d.Ut;
+    worst = std::max(worst, frob(Mat3<double>(m) - rebuilt) / frob(Mat3<double>(m)));
+  }
+  MESSAGE("singular " << singular << "/2000; worst singular-path reconstruction / eps: " << worst / kEps<double>);
+  REQUIRE(singular > 0);
+  CHECK(worst <= 128 * kEps<double>);
+}
+
+// The decompose fuzzer's find: every entry ~ -1.56e197, a nearly rank-1 X with det > 0.
+Mat4<double> nearlyRankOneFuzzMatrix() {
+  Mat4<double> m(1.0);
+  const double a = -0x1.8e8e8e8e8e8e8p+655;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) m[c][r] = a;
+  m[0][0] = -0x1.8e8e8e8e82902p+655;
+  m[1][1] = -0x1.8e8f6e8e8e8e8p+655;
+  m[2][2] = -0x1.8e8e8e8e8f6e8p+655;
+  return m;
+}
+
+TEST_CASE("regression (issue 7, fuzz): a nearly rank-1 X with kappa_F ~ 1e12 keeps its hand") {
+  // Found by skewlab_fuzz_decompose: det X > 0 (confirmed in __float128), kappa_F = 9.2e11 (double
+  // eps kappa ~ 2e-4: the hand is determined), yet status ok with f = -1 and k = -7.6e185 (S not PSD).
+  // The cofactor inverse/determinant of a nearly rank-1 matrix errs by ~eps ||X||^3, not eps ||X|| ||adj X||.
+  const Mat4<double> m = nearlyRankOneFuzzMatrix();
+  const AffineDecomposition<double> d = affineDecompose(m);
+  // Fixed: affineDecompose sees the indefinite stretch and rebuilds Q by the rank-deficient path,
+  // which keeps the hand (f = +1, k >= 0). Still open: that path reports singular, where the matrix
+  // is (barely) well enough conditioned for ok; see the may_fail case below.
+  CHECK(d.f == 1.0);
+  CHECK(std::min({d.k.x, d.k.y, d.k.z}) >= 0.0);
+  const InvariantReport rep = checkDecomposition(m, d);
+  CHECK(rep.det > 0);
+  CHECK(rep.violation == nullptr);
+}
+
+// KNOWN GAP, still open (issue 7 note): the matrix above should come out ok, not singular. Needs a
+// determinant/inverse that does not cancel for nearly rank-1 X (e.g. partial-pivoting elimination).
+TEST_CASE("regression (issue 7, fuzz): the nearly rank-1 X above is ok, not singular" * doctest::may_fail()) {
+  const Mat4<double> m = nearlyRankOneFuzzMatrix();
+  CHECK(toString(affineDecompose(m).status) == "ok");
+}

@@ -1,0 +1,44 @@
+# libFuzzer targets (issue 7): built only with -DSKEWLAB_FUZZ=ON and clang, e.g.
+#   CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKEWLAB_FUZZ=ON
+#   ninja -C build/fuzz skewlab_fuzz_matrix_text skewlab_fuzz_scene_json skewlab_fuzz_decompose
+#   tests/fuzz/run_fuzzers.sh 30 build/fuzz/tests/fuzz
+# The code under test (core, and the CLI's parsing units) is compiled a second time here with
+# coverage instrumentation and ASan + UBSan, so the fuzzer sees its branches; the regular
+# skewlab_core / skewlab_cli targets are untouched. Needs libclang-rt-14-dev (libFuzzer runtime).
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "SKEWLAB_FUZZ=ON needs clang (libFuzzer is part of clang's runtime), but the C++ compiler is "
+                      "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}. Configure a fresh build directory with "
+                      "CC=clang CXX=clang++ (Debian: apt-get install clang libclang-rt-14-dev).")
+endif()
+
+set(SKEWLAB_FUZZ_SANITIZERS address,undefined)
+set(SKEWLAB_FUZZ_COMPILE_FLAGS -fsanitize=fuzzer-no-link,${SKEWLAB_FUZZ_SANITIZERS} -fno-sanitize-recover=all
+                               -fno-omit-frame-pointer -g)
+
+# Core (the decompose policy uses the batch kernel, so it is in too), plus the CLI's parsers.
+file(GLOB_RECURSE SKEWLAB_FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cpp)
+add_library(skewlab_fuzz_code STATIC ${SKEWLAB_FUZZ_CORE_SOURCES}
+            ${PROJECT_SOURCE_DIR}/app/cli/args.cpp
+            ${PROJECT_SOURCE_DIR}/app/cli/matrix_text.cpp
+            ${PROJECT_SOURCE_DIR}/app/cli/scene_options.cpp)
+target_include_directories(skewlab_fuzz_code PUBLIC ${CMAKE_BINARY_DIR}/include ${PROJECT_SOURCE_DIR}/core
+                                                    ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(skewlab_fuzz_code PUBLIC glm::glm nlohmann_json::nlohmann_json)
+target_compile_features(skewlab_fuzz_code PUBLIC cxx_std_20)
+target_compile_options(skewlab_fuzz_code PUBLIC ${SKEWLAB_FUZZ_COMPILE_FLAGS})
+target_link_options(skewlab_fuzz_code PUBLIC -fsanitize=${SKEWLAB_FUZZ_SANITIZERS})
+skewlab_warnings(skewlab_fuzz_code)
+
+foreach(target skewlab_fuzz_matrix_text skewlab_fuzz_scene_json skewlab_fuzz_decompose)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE skewlab_fuzz_code)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  skewlab_warnings(${target})
+endforeach()
+
+# ctest -L fuzz: each target for SKEWLAB_FUZZ_SECONDS (default 30) on a scratch copy of its seed corpus.
+set(SKEWLAB_FUZZ_SECONDS 30 CACHE STRING "Seconds per fuzz target for the CTest fuzz test")
+add_test(NAME "fuzz: every target for ${SKEWLAB_FUZZ_SECONDS} s"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzers.sh ${SKEWLAB_FUZZ_SECONDS} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("fuzz: every target for ${SKEWLAB_FUZZ_SECONDS} s" PROPERTIES LABELS fuzz
+                     TIMEOUT 3600)

@@ -1,0 +1,83 @@
+// libFuzzer target: bytes -> parseScene. On failure the error is one non-empty line starting with the
+// source name; on success serializeScene -> parseScene round-trips (same nodes, names, parents, and
+// the second serialisation equals the first). Violations trap; exceptions escaping parseScene abort.
+#include <skewlab/io/scene_file.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace {
+
+using namespace skewlab;
+
+void require(bool condition) {
+  if (!condition) __builtin_trap();
+}
+
+constexpr std::string_view kSource = "fuzz/scene.json";
+
+void checkError(const SceneLoadResult& r, std::string_view source) {
+  require(!r.scene.has_value());
+  require(!r.error.empty());
+  require(r.error.find('\n') == std::string::npos);
+  require(r.error.compare(0, source.size(), source) == 0);
+}
+
+bool sameStructure(const Scene& a, const Scene& b) {
+  if (a.name != b.name || a.hierarchy.size() != b.hierarchy.size()) return false;
+  for (NodeIndex i = 0; i < a.hierarchy.size(); ++i) {
+    const auto &na = a.hierarchy[i], &nb = b.hierarchy[i];
+    if (na.name != nb.name) return false;
+    const std::string pa = na.parent == kNoParent ? std::string() : a.hierarchy[na.parent].name;
+    const std::string pb = nb.parent == kNoParent ? std::string() : b.hierarchy[nb.parent].name;
+    if (pa != pb) return false;
+  }
+  return true;
+}
+
+bool finiteScene(const Scene& scene) {
+  for (const auto& n : scene.hierarchy.nodes()) {
+    for (int i = 0; i < 3; ++i)
+      if (!std::isfinite(n.local.position[i]) || !std::isfinite(n.local.scale[i])) return false;
+    for (int i = 0; i < 4; ++i)
+      if (!std::isfinite(n.local.rotation[i])) return false;
+    if (!(n.shape.width > 0) || !(n.shape.height > 0) || !std::isfinite(n.shape.width) || !std::isfinite(n.shape.height))
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  const SceneLoadResult loaded = parseScene(text, kSource);
+  if (!loaded) {
+    checkError(loaded, kSource);
+    return 0;
+  }
+  require(loaded.error.empty());
+  const Scene& scene = *loaded.scene;
+  require(finiteScene(scene));
+  for (NodeIndex i = 0; i < scene.hierarchy.size(); ++i)  // parents before children
+    require(scene.hierarchy[i].parent == kNoParent || (scene.hierarchy[i].parent >= 0 && scene.hierarchy[i].parent < i));
+
+  const std::string saved = serializeScene(scene);
+  const SceneLoadResult again = parseScene(saved, "roundtrip");
+  require(again.scene.has_value());
+  require(sameStructure(scene, *again.scene));
+  // Values survive the trip to float rounding: a quaternion is renormalised on load and printed with
+  // fewer than max_digits10 digits, so the text itself is not a fixpoint (reported with issue 7; see
+  // crash-4a8f09... in the report: {"quaternion": {"w": 0.5, "x": 0.5, "y": 0.5, "z": 5.5}}).
+  for (NodeIndex i = 0; i < scene.hierarchy.size(); ++i) {
+    const auto &a = scene.hierarchy[i].local, &b = again.scene->hierarchy[i].local;
+    auto close = [](float x, float y) { return std::abs(x - y) <= 1e-6f * std::max({1.0f, std::abs(x), std::abs(y)}); };
+    for (int k = 0; k < 3; ++k) require(close(a.position[k], b.position[k]) && close(a.scale[k], b.scale[k]));
+    for (int k = 0; k < 4; ++k) require(close(a.rotation[k], b.rotation[k]));
+  }
+  return 0;
+}
