@@ -109,7 +109,15 @@ template <class Scalar> AffineDecomposition<Scalar> affineDecompose(const Mat4<S
   // Status, highest priority first.
   if (polar.status == DecomposeStatus::not_finite) return identityParts<Scalar>(DecomposeStatus::not_finite);
   // The input was finite: a non-finite part means a capped iterate overflowed, i.e. not converged.
-  if (!allPartsFinite(d, options.computeResiduals)) return identityParts<Scalar>(DecomposeStatus::not_converged);
+  // T and X are exact copies of M's entries, so they stay; the other factors become placeholders.
+  if (!allPartsFinite(d, options.computeResiduals)) {
+    AffineDecomposition<Scalar> capped = identityParts<Scalar>(DecomposeStatus::not_converged);
+    capped.t = d.t;
+    capped.T = d.T;
+    capped.X = d.X;
+    capped.polarIterations = d.polarIterations;
+    return capped;
+  }
   if (polar.status == DecomposeStatus::singular)
     d.status = DecomposeStatus::singular;
   else if (!polar.converged || !spectral.converged)
