@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <limits>
 
 namespace skewlab::decompose_detail {
@@ -115,6 +116,49 @@ template <class Scalar> bool tryInverse(const Mat3<Scalar>& m, Mat3<Scalar>& inv
   const Scalar det = glm::determinant(normalised);
   if (!(det != Scalar(0)) || !std::isfinite(det)) return false;
   inverse = scaledByPow2(glm::inverse(normalised), -e);  // (2^e N)^-1 = 2^-e N^-1
+  return allFinite(inverse);
+}
+
+/// Inverse of m by Gaussian elimination with partial pivoting (row interchanges), for a matrix
+/// already normalised by a power of two (largest entry in [1, 2)). Unlike the adjugate, whose 2x2
+/// cofactors cancel catastrophically for a nearly rank-1 m (error ~ eps ||m||^3 rather than
+/// eps ||m|| ||adj m||), elimination is backward stable: the computed inverse and the sign of the
+/// determinant are those of a matrix within a few eps ||m|| of m. Used for the conditioning test and
+/// the first Newton step, where the hand of the polar factor is decided.
+/// Returns false if a pivot is 0 or the result is not finite.
+template <class Scalar> bool tryInversePivoted(const Mat3<Scalar>& m, Mat3<Scalar>& inverse) {
+  // a[r][c] row-major working copy of m (glm stores m[c][r]); b starts as I and becomes m^-1.
+  Scalar a[3][3], b[3][3];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      a[r][c] = m[c][r];
+      b[r][c] = r == c ? Scalar(1) : Scalar(0);
+    }
+  for (int k = 0; k < 3; ++k) {
+    int pivot = k;
+    for (int r = k + 1; r < 3; ++r)
+      if (std::abs(a[r][k]) > std::abs(a[pivot][k])) pivot = r;
+    if (!(a[pivot][k] != Scalar(0))) return false;
+    if (pivot != k)
+      for (int c = 0; c < 3; ++c) {
+        std::swap(a[k][c], a[pivot][c]);
+        std::swap(b[k][c], b[pivot][c]);
+      }
+    for (int r = k + 1; r < 3; ++r) {
+      const Scalar factor = a[r][k] / a[k][k];
+      for (int c = k; c < 3; ++c) a[r][c] -= factor * a[k][c];
+      for (int c = 0; c < 3; ++c) b[r][c] -= factor * b[k][c];
+    }
+  }
+  for (int k = 2; k >= 0; --k) {  // back substitution, all right-hand sides at once
+    for (int c = 0; c < 3; ++c) {
+      Scalar v = b[k][c];
+      for (int j = k + 1; j < 3; ++j) v -= a[k][j] * b[j][c];
+      b[k][c] = v / a[k][k];
+    }
+  }
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) inverse[c][r] = b[r][c];
   return allFinite(inverse);
 }
 

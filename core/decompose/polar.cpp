@@ -85,7 +85,7 @@ template <class Scalar> PolarResult<Scalar> polarDecompose(const Mat3<Scalar>& x
   Scalar xnNorm(0), xnInvNorm(0);
   if (big > Scalar(0)) {
     xn = scaledByPow2(x, -binaryExponent(big));
-    if (tryInverse(xn, xnInv)) {
+    if (tryInversePivoted(xn, xnInv)) {  // pivoted: this inverse decides the hand (see matrix_util.hpp)
       xnNorm = frobeniusNorm(xn);
       xnInvNorm = frobeniusNorm(xnInv);
       rcond = Scalar(1) / (xnNorm * xnInvNorm);
@@ -109,6 +109,12 @@ template <class Scalar> PolarResult<Scalar> polarDecompose(const Mat3<Scalar>& x
   Mat3<Scalar> qInv = xnInv;
   Scalar qNorm = xnNorm, qInvNorm = xnInvNorm;
   bool haveInverse = scaling;
+  if (!scaling) {
+    // Plain Newton runs on X as given, but its first inverse still comes from Phase 1's pivoted one
+    // (X^-1 = 2^-e xn^-1, exact rescaling): the first step decides the hand.
+    qInv = scaledByPow2(xnInv, -binaryExponent(big));
+    haveInverse = allFinite(qInv);
+  }
   if (options.keepIterates) out.iterates.push_back(x);
   Scalar previousStep = std::numeric_limits<Scalar>::infinity();
   while (out.iterations < options.maxIterations) {

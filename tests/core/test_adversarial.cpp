@@ -286,9 +286,7 @@ TEST_CASE("regression (issue 7, fuzz): a nearly rank-1 X with kappa_F ~ 1e12 kee
   // The cofactor inverse/determinant of a nearly rank-1 matrix errs by ~eps ||X||^3, not eps ||X|| ||adj X||.
   const Mat4<double> m = nearlyRankOneFuzzMatrix();
   const AffineDecomposition<double> d = affineDecompose(m);
-  // Fixed: affineDecompose sees the indefinite stretch and rebuilds Q by the rank-deficient path,
-  // which keeps the hand (f = +1, k >= 0). Still open: that path reports singular, where the matrix
-  // is (barely) well enough conditioned for ok; see the may_fail case below.
+  // The hand must be right whichever path decides it (pivoted inverse; indefinite-stretch recovery).
   CHECK(d.f == 1.0);
   CHECK(std::min({d.k.x, d.k.y, d.k.z}) >= 0.0);
   const InvariantReport rep = checkDecomposition(m, d);
@@ -296,9 +294,9 @@ TEST_CASE("regression (issue 7, fuzz): a nearly rank-1 X with kappa_F ~ 1e12 kee
   CHECK(rep.violation == nullptr);
 }
 
-// KNOWN GAP, still open (issue 7 note): the matrix above should come out ok, not singular. Needs a
-// determinant/inverse that does not cancel for nearly rank-1 X (e.g. partial-pivoting elimination).
-TEST_CASE("regression (issue 7, fuzz): the nearly rank-1 X above is ok, not singular" * doctest::may_fail()) {
+// Fixed by the pivoted inverse in polar's conditioning test: the cofactor inverse cancelled for this
+// nearly rank-1 X, its det sign came out wrong and the matrix was misjudged.
+TEST_CASE("regression (issue 7, fuzz): the nearly rank-1 X above is ok, not singular") {
   const Mat4<double> m = nearlyRankOneFuzzMatrix();
   CHECK(toString(affineDecompose(m).status) == "ok");
 }

@@ -46,7 +46,7 @@ template <class Scalar> void run(const std::uint8_t* data, std::size_t size, boo
                  report.violation, sizeof(Scalar) == 4 ? "float" : "double", std::string(toString(d.status)).c_str(),
                  report.kappa, report.normX, report.det, report.reconstruction);
     for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) std::fprintf(stderr, " %.9g", double(m[c][r]));
+      for (int r = 0; r < 4; ++r) std::fprintf(stderr, " %a", double(m[c][r]));  // exact, to rebuild the case
     std::fprintf(stderr, "\n  f %g k %g %g %g, polar iterations %d, spectral %d\n", double(d.f), double(d.k.x), double(d.k.y),
                  double(d.k.z), d.polarIterations, d.spectralIterations);
     __builtin_trap();
