@@ -167,6 +167,17 @@ std::string addChildNode(AppState& state, NodeIndex parent) {
   return {};
 }
 
+namespace {
+// After nodes were added, removed or re-sorted: per-index policy state and cached results are stale.
+void afterStructureChange(AppState& state) {
+  if (state.policyObject) state.policyObject->reset();
+  if (state.comparePolicyObject) state.comparePolicyObject->reset();
+  state.evaluated.valid = false;
+  state.snuggle.previousU.reset();
+  state.dirty = true;
+}
+}  // namespace
+
 std::string deleteNode(AppState& state, NodeIndex index) {
   const Hierarchy& h = state.scene.hierarchy;
   if (index < 0 || index >= h.size()) return "no node selected";
@@ -183,11 +194,7 @@ std::string deleteNode(AppState& state, NodeIndex index) {
   std::vector<NodeIndex> map;
   state.scene.hierarchy = rebuildParentsFirst(kept, map);
   state.selected = state.scene.hierarchy.empty() ? kNoParent : 0;
-  if (state.policyObject) state.policyObject->reset();  // per-index state no longer matches
-  if (state.comparePolicyObject) state.comparePolicyObject->reset();
-  state.evaluated.valid = false;
-  state.snuggle.previousU.reset();
-  state.dirty = true;
+  afterStructureChange(state);
   return {};
 }
 
@@ -205,11 +212,7 @@ std::string reparentNode(AppState& state, NodeIndex child, NodeIndex newParent) 
   state.scene.hierarchy = rebuildParentsFirst(nodes, map);
   if (state.selected >= 0 && state.selected < static_cast<NodeIndex>(map.size()))
     state.selected = map[static_cast<std::size_t>(state.selected)];
-  if (state.policyObject) state.policyObject->reset();  // per-index state no longer matches
-  if (state.comparePolicyObject) state.comparePolicyObject->reset();
-  state.evaluated.valid = false;
-  state.snuggle.previousU.reset();
-  state.dirty = true;
+  afterStructureChange(state);
   return {};
 }
 
