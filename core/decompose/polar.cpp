@@ -2,7 +2,7 @@
 #include "polar.hpp"
 
 #include "matrix_util.hpp"
-#include "spectral.hpp"
+#include "rank_deficient_polar.hpp"
 
 #include <algorithm>
 #include <array>
@@ -32,37 +32,6 @@ constexpr int kSingularRcondEps = 8;  // Phase 1 threshold, in units of eps (see
 constexpr int kStepTolEps = 64;       // Phase 2 stopping tolerance, in units of eps (see polar.hpp)
 constexpr double kScalingOff = 1e-2;  // relative step below which scaling is switched off
 
-// Phase 3: the rank-deficient path (see polar.hpp).
-template <class Scalar> void rankDeficientPolar(const Mat3<Scalar>& x, PolarResult<Scalar>& out) {
-  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
-  out.status = DecomposeStatus::singular;
-  out.converged = true;
-  const Scalar big = maxAbs(x);
-  if (!(big > Scalar(0))) {
-    out.Q = identity3<Scalar>();
-    out.S = Mat3<Scalar>(Scalar(0));
-    return;
-  }
-  const Mat3<Scalar> xn = scaledByPow2(x, -binaryExponent(big));
-  const SpectralResult<Scalar> gram = spectralDecompose(glm::transpose(xn) * xn);
-  std::array<int, 3> order{0, 1, 2};
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return gram.k[a] > gram.k[b]; });
-  const Vec3<Scalar> v0 = gram.U[order[0]], v1 = gram.U[order[1]], v2 = gram.U[order[2]];
-
-  const Vec3<Scalar> w0 = xn * v0;
-  const Scalar s0 = glm::length(w0);  // >= 0.5: the largest entry of xn is in [0.5, 1)
-  const Vec3<Scalar> u0 = w0 / s0;
-  Vec3<Scalar> w1 = xn * v1;
-  w1 -= glm::dot(u0, w1) * u0;  // X v1 is orthogonal to u0 in exact arithmetic; remove the rounding
-  const Scalar s1 = glm::length(w1);
-  const Vec3<Scalar> u1 = s1 > Scalar(kSingularRcondEps) * eps * s0 ? w1 / s1 : anyPerpendicular(u0);
-  Vec3<Scalar> u2 = glm::cross(u0, u1);
-  const Mat3<Scalar> v(v0, v1, v2);
-  if (glm::determinant(v) < Scalar(0)) u2 = -u2;  // det Q = det U det V = +1
-  out.Q = Mat3<Scalar>(u0, u1, u2) * glm::transpose(v);
-  out.S = symmetricPart(glm::transpose(out.Q) * x);
-}
-
 }  // namespace
 
 template <class Scalar> PolarResult<Scalar> polarDecompose(const Mat3<Scalar>& x, PolarOptions options) {
@@ -74,7 +43,7 @@ template <class Scalar> PolarResult<Scalar> polarDecompose(const Mat3<Scalar>& x
   }
 
   if (options.rankDeficientPath) {
-    rankDeficientPolar(x, out);
+    out = rankDeficientPolar(x);
     return out;
   }
 
@@ -92,7 +61,7 @@ template <class Scalar> PolarResult<Scalar> polarDecompose(const Mat3<Scalar>& x
     }
   }
   if (!(rcond > Scalar(kSingularRcondEps) * eps)) {
-    rankDeficientPolar(x, out);
+    out = rankDeficientPolar(x);
     return out;
   }
 
@@ -120,11 +89,7 @@ template <class Scalar> PolarResult<Scalar> polarDecompose(const Mat3<Scalar>& x
   while (out.iterations < options.maxIterations) {
     if (!haveInverse) {
       if (!tryInverse(q, qInv)) {  // cannot happen for an X that passed Phase 1; guard anyway
-        out.iterates.clear();
-        out.stepNorms.clear();
-        out.iterations = 0;
-        rankDeficientPolar(x, out);
-        return out;
+        return rankDeficientPolar(x);
       }
       if (scaling) qInvNorm = frobeniusNorm(qInv);
     }
