@@ -76,24 +76,40 @@ template <class Scalar> bool inUnscaledRange(Scalar big) {
   return big >= low && big <= high;
 }
 
-/// Frobenius norm sqrt(sum m_ij^2). When the largest entry is in inUnscaledRange it is computed
-/// directly: the power-of-two rescaling below is exact, so this gives the same value except, at
-/// most in the last bit, when some entry is below ~2^-48 of the largest (its square is then
-/// subnormal on one path only, a change far below eps relative). Otherwise it is computed on the
-/// rescaled matrix so that entries near 1e30 in float (whose squares overflow) or near 1e-30
-/// (whose squares underflow) still give a norm.
-template <class Scalar> Scalar frobeniusNorm(const Mat3<Scalar>& m) {
+/// Sum of m_ij^2, unguarded (it may under/overflow; frobeniusNorm guards it).
+/// Summed column by column, then across: three independent chains instead of one of nine adds.
+template <class Scalar> Scalar sumOfSquares(const Mat3<Scalar>& m) {
+  return (glm::dot(m[0], m[0]) + glm::dot(m[1], m[1])) + glm::dot(m[2], m[2]);
+}
+
+/// Frobenius norm of m computed on m * 2^-e (largest entry in [0.5, 1)), so that entries near 1e30
+/// in float (whose squares overflow) or near 1e-30 (whose squares underflow) still give a norm.
+template <class Scalar> Scalar frobeniusNormRescaled(const Mat3<Scalar>& m) {
   const Scalar big = maxAbs(m);
   if (!(big > Scalar(0)) || !std::isfinite(big)) return big;
-  auto sumOfSquares = [](const Mat3<Scalar>& a) {
-    Scalar sum(0);
-    for (int c = 0; c < 3; ++c)
-      for (int r = 0; r < 3; ++r) sum += a[c][r] * a[c][r];
-    return sum;
-  };
-  if (inUnscaledRange(big)) return std::sqrt(sumOfSquares(m));
   const int e = binaryExponent(big);
   return std::ldexp(std::sqrt(sumOfSquares(scaledByPow2(m, -e))), e);
+}
+
+/// Frobenius norm sqrt(sum m_ij^2), overflow- and underflow-safe.
+/// Fast path: the plain sum of squares, whenever it is finite and at least 16 min_normal / eps.
+/// Then no square overflowed, and the squares that fell below min_normal (each off by at most
+/// min_normal, at most 9 of them) change the sum by <= 9 min_normal < eps / 16 of it relatively,
+/// far below the rounding of the sum itself. Otherwise (a NaN, an overflowing or a tiny sum) it
+/// falls back to frobeniusNormRescaled, which gives the same value up to the last bit.
+template <class Scalar> Scalar frobeniusNorm(const Mat3<Scalar>& m) {
+  constexpr Scalar kSmallestDirect =
+      Scalar(16) * std::numeric_limits<Scalar>::min() / std::numeric_limits<Scalar>::epsilon();
+  const Scalar sum = sumOfSquares(m);
+  if (sum >= kSmallestDirect && sum <= std::numeric_limits<Scalar>::max()) return std::sqrt(sum);
+  return frobeniusNormRescaled(m);
+}
+
+/// The cofactor matrix cof(m) = det(m) m^-T, column by column: (m1 x m2, m2 x m0, m0 x m1) for the
+/// columns m0, m1, m2 of m; det(m) = m0 . (m1 x m2). Unguarded: callers keep m's entries in a
+/// range where products of three entries neither under- nor overflow.
+template <class Scalar> Mat3<Scalar> cofactorMatrix(const Mat3<Scalar>& m) {
+  return Mat3<Scalar>(glm::cross(m[1], m[2]), glm::cross(m[2], m[0]), glm::cross(m[0], m[1]));
 }
 
 /// Inverse of m through the adjugate, computed on the power-of-two-normalised matrix so that the

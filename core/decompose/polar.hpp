@@ -55,16 +55,25 @@ template <class Scalar> struct PolarResult {
 /// Phase 1 (conditioning test): on the power-of-two-normalised X, rcond = 1 / (||X||_F ||X^-1||_F);
 ///   if rcond <= 8 eps the computed det X is at the level of its own rounding error (the cofactor
 ///   expansion errs by ~6 eps ||X|| ||adj X||), the hand of X is not determined, and Newton's X^-1 is
-///   meaningless: the rank-deficient path is taken.
+///   meaningless: the rank-deficient path is taken. X^-1 comes from the cofactors (X^-T = cof X / det X)
+///   when ||cof X||_F >= 2^-10 ||X||_F^2 and rcond >= 2^-10: each cofactor is a 2x2 minor with absolute
+///   error <= ~3 eps ||X||^2, so both tests bound the relative error of the cofactors and of det X by
+///   ~2^10 * 6 eps, like any stable inverse at that condition. Otherwise (a nearly rank-1 X, whose 2x2
+///   minors cancel, or a poorly conditioned one) by Gaussian elimination with partial pivoting,
+///   which is backward stable (see tryInversePivoted): this first inverse decides the hand.
 /// Phase 2 (Newton): Q_0 = X, Q_{i+1} = (g Q_i + Q_i^-T / g) / 2 with g = 1 (plain) or
 ///   g = sqrt(||Q_i^-1||_F / ||Q_i||_F) (scaled; Higham 1986, "Computing the polar decomposition with
-///   applications"). Scaling is switched off once a step is <= 1e-2 ||Q||_F: there g is within ~1e-4 of
-///   1, the plain iteration is already quadratic, and skipping the norms saves work.
+///   applications"), Q_i^-T = cof Q_i / det Q_i for the scaled iteration. Scaling is switched off once a
+///   step is <= 1e-2 ||Q||_F: there g is within ~1e-4 of 1, the plain iteration is already quadratic,
+///   and skipping the norms saves work.
 ///   Stops when ||Q_{i+1} - Q_i||_F <= 64 eps ||Q_{i+1}||_F: the rounding floor of one step on an
 ///   orthogonal Q is ~9 entries x ~3 eps (cofactors, the 1/det division and the average) ~ 16 eps ||Q||_F
-///   (||Q||_F = sqrt 3), so 64 eps passes reliably, and because the step is quadratic the error of
-///   Q_{i+1} is then ~step^2, far below eps. Also stops if the step stops shrinking once below
-///   sqrt(eps) ||Q|| (the rounding floor was reached). Scaled Newton iterates from the power-of-two-
+///   (||Q||_F = sqrt 3), so 64 eps passes reliably. Also stops (predictively) after an unscaled step
+///   <= sqrt(8 eps): an unscaled step maps each singular value s of Q_i to (s + 1/s) / 2, whose
+///   distance from 1 is (s - 1)^2 / (2 s) ~ step^2 / 2 <= 4 eps, so Q_{i+1} is already orthogonal to
+///   the rounding floor and one more step would change nothing visible (this saves the last step,
+///   about one in five). And stops if the step stops shrinking once below sqrt(eps) ||Q|| (the
+///   rounding floor was reached). Scaled Newton iterates from the power-of-two-
 ///   normalised X (it is scale-invariant, so Q_1 is the same; ||Q_1 - Q_0|| is still measured from
 ///   Q_0 = X), which keeps every iterate well scaled. Plain Newton runs on X as given (it is not
 ///   scale-invariant), with each inverse computed on a rescaled copy so it never under/overflows.

@@ -1,6 +1,7 @@
 // The 24 proper signed permutations and the closest-to-reference choice among them.
 #include "snuggle.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -11,6 +12,26 @@ namespace {
 constexpr int kPermutations[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
 constexpr bool kEvenPermutation[6] = {true, false, false, true, true, false};
 constexpr int kEvenSigns[4][3] = {{1, 1, 1}, {-1, -1, 1}, {-1, 1, -1}, {1, -1, -1}};
+
+// Candidate i's permutation and its signs with the odd-permutation flip folded in, tabulated once
+// so that the 24-trace loop is three multiply-adds per candidate.
+struct CandidateTerms {
+  int perm[3];
+  signed char sign[3];
+};
+constexpr std::array<CandidateTerms, kSnuggleCandidateCount> makeCandidateTerms() {
+  std::array<CandidateTerms, kSnuggleCandidateCount> terms{};
+  for (int i = 0; i < kSnuggleCandidateCount; ++i) {
+    const int order = i / 4;
+    const int flip = kEvenPermutation[order] ? 1 : -1;
+    for (int j = 0; j < 3; ++j) {
+      terms[i].perm[j] = kPermutations[order][j];
+      terms[i].sign[j] = static_cast<signed char>(kEvenSigns[i % 4][j] * flip);
+    }
+  }
+  return terms;
+}
+constexpr std::array<CandidateTerms, kSnuggleCandidateCount> kCandidateTerms = makeCandidateTerms();
 
 bool validIndex(int index) { return index >= 0 && index < kSnuggleCandidateCount; }
 
@@ -58,16 +79,18 @@ SnuggleResult<Scalar> snuggle(const Mat3<Scalar>& u, const Vec3<Scalar>& k, cons
   // chosen trace is never more than 8 + 4 = 12 eps below the best one.
   const Scalar tieTol = Scalar(8) * std::numeric_limits<Scalar>::epsilon();
   const Mat3<Scalar> d = glm::transpose(reference) * u;  // D C_i = reference^T U C_i
+  // All 24 traces first (no branches), then the first best within the tie tolerance.
+  std::array<Scalar, kSnuggleCandidateCount> traces;
+  for (int i = 0; i < kSnuggleCandidateCount; ++i) {
+    // tr(D C_i) = sum_j (D C_i)(j, j) = sum_j sign_j D(j, perm[j]); glm is m[column][row].
+    const CandidateTerms& t = kCandidateTerms[i];
+    traces[i] = Scalar(t.sign[0]) * d[t.perm[0]][0] + Scalar(t.sign[1]) * d[t.perm[1]][1] +
+                Scalar(t.sign[2]) * d[t.perm[2]][2];
+  }
   int best = 0;
   Scalar bestTrace = std::numeric_limits<Scalar>::quiet_NaN();
   for (int i = 0; i < kSnuggleCandidateCount; ++i) {
-    // tr(D C_i) = sum_j (D C_i)(j, j) = sum_j sign_j D(j, perm[j]); glm is m[column][row].
-    const int order = i / 4;
-    const int* perm = kPermutations[order];
-    const int flip = kEvenPermutation[order] ? 1 : -1;
-    const int* sign = kEvenSigns[i % 4];
-    const Scalar trace = Scalar(sign[0] * flip) * d[perm[0]][0] + Scalar(sign[1] * flip) * d[perm[1]][1] +
-                         Scalar(sign[2] * flip) * d[perm[2]][2];
+    const Scalar trace = traces[i];
     if (trace > bestTrace + tieTol || (std::isnan(bestTrace) && !std::isnan(trace))) {
       best = i;
       bestTrace = trace;

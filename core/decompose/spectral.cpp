@@ -68,12 +68,14 @@ template <class Scalar> SpectralResult<Scalar> jacobi(const Mat3<Scalar>& sn, in
   // dot products of entries of Q and X); below 16 eps sqrt(|a_pp a_qq|) an off-diagonal is
   // indistinguishable from it, and rotating on it would spin a (nearly) repeated eigenspace by an
   // arbitrary angle. The error this leaves is 16 eps relative per eigenvalue (Demmel & Veselic).
-  const Scalar relativeTol = Scalar(16) * eps;
+  // Compared squared (a_pq^2 <= tol^2 |a_pp a_qq|): the same test without two square roots per pair.
+  // sn is normalised (largest entry in [0.5, 1)), so the product cannot overflow; if it underflows
+  // the test only gets stricter, and the absolute floor (eps^2 ||sn||_F) then decides.
+  const Scalar relativeTolSq = Scalar(16 * 16) * eps * eps;
   const Scalar absoluteFloor = eps * eps * frobeniusNorm(sn);
   auto negligible = [&](int p, int q) {
     const Scalar apq = std::abs(a[p][q]);
-    // sqrt of each diagonal separately: their product could under/overflow.
-    return apq <= relativeTol * std::sqrt(std::abs(a[p][p])) * std::sqrt(std::abs(a[q][q])) || apq <= absoluteFloor;
+    return apq <= absoluteFloor || apq * apq <= relativeTolSq * std::abs(a[p][p] * a[q][q]);
   };
   constexpr int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
   SpectralResult<Scalar> out{};
