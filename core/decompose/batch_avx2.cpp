@@ -85,6 +85,7 @@ constexpr float kEps = FLT_EPSILON;
 constexpr int kMaxIterations = 20;   // PolarOptions::maxIterations and SpectralOptions::maxIterations
 constexpr float kStepTolEps = 64.0f;  // Newton stop: ||Q_{i+1} - Q_i|| <= 64 eps ||Q_{i+1}||
 constexpr float kScalingOff = 1e-2f;  // scaling off once a step is <= 1e-2 ||Q||
+constexpr float kPredictEps = 8.0f;   // Newton stop after an unscaled step <= sqrt(8 eps) (polar.hpp)
 // rcond threshold for handing a lane to the scalar path: the scalar path takes its rank-deficient
 // branch at rcond <= 8 eps; both compute rcond to a few eps *relative*, so 64 eps (8x wider) makes
 // sure no lane the scalar path would call singular is finished here.
@@ -149,11 +150,12 @@ struct Sym3 {
 
 SKEWLAB_AVX2 int pairIndex(int p, int q) { return p + q - 1; }  // (0,1) -> 0, (0,2) -> 1, (1,2) -> 2
 
-// spectral.cpp's test |a_pq| <= eps sqrt|a_pp| sqrt|a_qq| or |a_pq| <= eps^2 ||S||_F, squared
+// spectral.cpp's test |a_pq| <= 16 eps sqrt|a_pp| sqrt|a_qq| or |a_pq| <= eps^2 ||S||_F, squared
 // (both sides are >= 0, so the comparison is the same up to rounding) to save the square roots.
+constexpr float kJacobiRelativeEps = 16.0f;
 SKEWLAB_AVX2 V negligible(const Sym3& a, int p, int q, V absoluteFloor2) {
   const V apq2 = a.off[pairIndex(p, q)] * a.off[pairIndex(p, q)];
-  const V relative2 = splat(kEps * kEps) * (absV(a.d[p]) * absV(a.d[q]));
+  const V relative2 = splat((kJacobiRelativeEps * kEps) * (kJacobiRelativeEps * kEps)) * (absV(a.d[p]) * absV(a.d[q]));
   return lessEq(apq2, relative2) | lessEq(apq2, absoluteFloor2);
 }
 
@@ -272,8 +274,9 @@ template <bool kWantU> __attribute__((target("avx2,fma"))) void kernel(const flo
     for (int c = 0; c < 3; ++c)
       for (int r = 0; r < 3; ++r) entry(q, c, r) = select(active, entry(next, c, r), entry(q, c, r));
     iterations = iterations + (active & splat(1.0f));
-    // Converged: step <= 64 eps size, or the step stopped shrinking once below sqrt(eps) size.
-    const V converged = lessEq(step2, stepTol2 * size2) |
+    // Converged: step <= 64 eps size, an unscaled step <= sqrt(8 eps) (predictive), or the step
+    // stopped shrinking once below sqrt(eps) size.
+    const V converged = lessEq(step2, stepTol2 * size2) | andNot(scaling, lessEq(step2, splat(kPredictEps * kEps))) |
                         (greaterEq(step2, previousStep2) & lessEq(previousStep2, splat(kEps) * size2));
     scaling = andNot(lessEq(step2, scalingOff2 * size2), scaling);
     active = andNot(converged, active);
