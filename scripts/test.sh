@@ -24,9 +24,5 @@ if [ -x "$SKEWLAB_ROOT/tests/fuzz/run_fuzzers.sh" ] && command -v clang++ >/dev/
     -DSKEWLAB_FUZZ=ON -DSKEWLAB_BUILD_APP=OFF >/dev/null
   cmake --build "$SKEWLAB_ROOT/build/fuzz" -j "$(nproc)" \
     --target skewlab_fuzz_matrix_text skewlab_fuzz_scene_json skewlab_fuzz_decompose
-  # skewlab_fuzz_decompose still finds the open nearly-rank-1 determinant bug (issue 7) within
-  # minutes, so the test command runs the two parser fuzzers; run all three with FUZZ_TARGETS=all.
-  if [ "${FUZZ_TARGETS:-}" = all ]; then unset FUZZ_TARGETS; else
-    export FUZZ_TARGETS="${FUZZ_TARGETS:-skewlab_fuzz_matrix_text skewlab_fuzz_scene_json}"; fi
   FUZZ_JOBS="$(nproc)" "$SKEWLAB_ROOT/tests/fuzz/run_fuzzers.sh" "${SKEWLAB_FUZZ_SECONDS:-30}" "$SKEWLAB_ROOT/build/fuzz/tests/fuzz"
 fi

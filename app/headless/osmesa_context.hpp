@@ -21,6 +21,9 @@ struct OsMesaContextResult {
 class OsMesaContext {
  public:
   /// Creates and makes current a 3.3 core context on the calling thread.
+  /// Fails (context null, one-line error) when GALLIUM_DRIVER is set to anything but llvmpipe or
+  /// softpipe (Mesa 22's OSMesa would segfault on it, see the .cpp), when Mesa refuses the context or
+  /// the make-current, or when the current context's GL_VERSION is below 3.3.
   static OsMesaContextResult create();
   ~OsMesaContext();
   OsMesaContext(const OsMesaContext&) = delete;

@@ -140,7 +140,7 @@ PolarResult<Scalar> scaledNewton(const Mat3<Scalar>& x, const Conditioning<Scala
 }
 
 // Phase 2, plain Newton (the source text's iteration) on X as given: not scale-invariant, so each
-// inverse is taken on a rescaled copy (tryInverse) and can neither under- nor overflow.
+// inverse is taken on a power-of-two-rescaled copy and can neither under- nor overflow.
 template <class Scalar>
 PolarResult<Scalar> plainNewton(const Mat3<Scalar>& x, const Conditioning<Scalar>& c, const PolarOptions& options) {
   PolarResult<Scalar> out{identity3<Scalar>(), identity3<Scalar>(), 0, false, {}, {}, DecomposeStatus::ok};
@@ -152,9 +152,12 @@ PolarResult<Scalar> plainNewton(const Mat3<Scalar>& x, const Conditioning<Scalar
   if (options.keepIterates) out.iterates.push_back(x);
   while (out.iterations < options.maxIterations) {
     if (!haveInverse) {
+      // Pivoted elimination on the normalised iterate: for a huge ill-conditioned X, Q_1 = X / 2 to
+      // working precision and its adjugate determinant can cancel to exactly 0 (found by fuzzing).
+      const int e = binaryExponent(maxAbs(q));
       Mat3<Scalar> inverse;
-      if (!tryInverse(q, inverse)) return rankDeficientPolar(x);  // guard; see polar.hpp
-      qInvT = glm::transpose(inverse);
+      if (!tryInversePivoted(scaledByPow2(q, -e), inverse)) return rankDeficientPolar(x);  // guard; see polar.hpp
+      qInvT = scaledByPow2(glm::transpose(inverse), -e);  // (2^e N)^-T = 2^-e N^-T
     }
     haveInverse = false;
     const Mat3<Scalar> next = (q + qInvT) * Scalar(0.5);

@@ -77,14 +77,20 @@ template <class Scalar> struct PolarResult {
 ///   normalised X (it is scale-invariant, so Q_1 is the same; ||Q_1 - Q_0|| is still measured from
 ///   Q_0 = X), which keeps every iterate well scaled. Plain Newton runs on X as given (it is not
 ///   scale-invariant), with each inverse computed on a rescaled copy so it never under/overflows.
-/// Phase 3 (rank-deficient path; an eigen-decomposition variant of Shoemake's rank-2/rank-1 cases,
-///   Graphics Gems IV "Polar matrix decomposition"): X^T X = V diag(s^2) V^T by Jacobi, sorted
-///   descending; u_i = X v_i / |X v_i| for the singular values above 8 eps s_1 (re-orthogonalised);
-///   the rest is completed by cross products with u3 = u1 x u2 chosen so det Q = +1 (a singular X
-///   has no hand; the unmirrored choice). Q = U V^T, S = sym(Q^T X) = V diag(s) V^T.
+/// Phase 3 (rank-deficient path; Shoemake's rank-2/rank-1 cases, Graphics Gems IV "Polar matrix
+///   decomposition", on a one-sided Jacobi SVD: Hestenes 1958, accuracy Demmel & Veselic 1992; see
+///   rank_deficient_polar.hpp): on the power-of-two-normalised X, plane rotations of column pairs,
+///   accumulated into V, until every pair is orthogonal to 8 eps (at most 16 sweeps; a 3x3 needs
+///   <= 7), so X V = W with orthogonal columns; s_i = |w_i|, sorted descending. X^T X is never formed,
+///   so the spread of the singular values is not squared. u_i = w_i / s_i for the singular values
+///   above 8 eps s_1 (u_2 re-orthogonalised against u_1); the rest is completed by cross products,
+///   u_3 = +-u_1 x u_2: on the side of w_3 when s_3 is kept (det Q = sign det X), else chosen so
+///   det Q = +1 (a numerically rank-deficient X has no hand; the unmirrored choice).
+///   Q = U V^T, S = sym(Q^T X); Q S = X to O(eps) ||X||_F whatever s_1 / s_2.
 /// Preconditions: none. Degenerate input: non-finite X gives status not_finite with Q = S = I;
 ///   X == 0 gives Q = I, S = 0, status singular; rank-deficient X gives status singular with an
-///   orthogonal Q (det +1), symmetric PSD S and Q S = X to working precision; hitting the cap gives
+///   orthogonal Q (det +1 when a singular value was dropped, else sign det X), symmetric S (PSD up
+///   to the dropped singular values, each <= 8 eps s_1) and Q S = X to working precision; hitting the cap gives
 ///   status not_converged with the last iterate. Never loops beyond maxIterations.
 /// See also factorRotation, spectralDecompose, affineDecompose.
 template <class Scalar> PolarResult<Scalar> polarDecompose(const Mat3<Scalar>& x, PolarOptions options = {});

@@ -1,15 +1,72 @@
 #pragma once
 // rankDeficientPolar: Phase 3 of polarDecompose, the construction used when X is numerically
-// rank-deficient (or its hand is not determined). Internal to core/decompose; callers use
-// polarDecompose. It does NOT test whether X is rank-deficient: polarDecompose decides that.
+// rank-deficient (or its hand is not determined), and the one-sided Jacobi SVD it is built on.
+// Internal to core/decompose; callers use polarDecompose. It does NOT test whether X is
+// rank-deficient: polarDecompose decides that.
 #include "polar.hpp"
 
 namespace skewlab::decompose_detail {
 
-/// Q S = X with Q a rotation (det +1) and S symmetric PSD, for any finite X (see polar.hpp, Phase 3).
+/// Sweep cap of oneSidedJacobiSvd. Cyclic Jacobi converges quadratically once the columns are
+/// roughly orthogonal (Wilkinson 1962; for one-sided Jacobi, Demmel & Veselic 1992, section 4): on a
+/// 3x3 that is 2-3 sweeps after 1-2 linear ones, plus one sweep that finds nothing to rotate: the
+/// seeded families of tests/core/test_rank_deficient_polar.cpp need at most 7 (float rank 1), 6 in
+/// double, and the test holds the cap to a 2x margin over that. 16 is a >2x margin that still
+/// bounds the cost (16 x 3 rotations) for input that somehow never passes the test; the columns are
+/// then as orthogonal as the last sweep left them, and the construction below stays valid.
+inline constexpr int kOneSidedJacobiMaxSweeps = 16;
+
+/// Pairs (p, q) whose columns satisfy |a_p . a_q| <= kOneSidedJacobiTolEps eps |a_p| |a_q| are left
+/// alone. The computed dot product of two 3-vectors errs by up to gamma_3 |a_p| |a_q| ~ 3 eps |a_p| |a_q|
+/// (Higham, Accuracy and Stability, 3.1), and a rotation leaves its own pair orthogonal only to ~2 eps
+/// relative, so a threshold at or below ~5 eps could keep rotating on rounding noise; 8 eps stops
+/// reliably and is still orthogonal to working precision.
+inline constexpr int kOneSidedJacobiTolEps = 8;
+
+/// X V = W with V orthogonal and W's columns mutually orthogonal: the SVD X = U diag(sigma) V^T with
+/// u_i = w_i / sigma_i, by one-sided (Hestenes) Jacobi.
+template <class Scalar> struct OneSidedJacobiSvd {
+  Mat3<Scalar> V;      // the accumulated rotations, columns permuted by the sort: det V = +-1
+  Mat3<Scalar> W;      // X V, columns sorted by norm, descending
+  Vec3<Scalar> sigma;  // sigma_i = |w_i|: the singular values, descending
+  int sweeps;          // sweeps performed, <= kOneSidedJacobiMaxSweeps
+  bool converged;      // a whole sweep found every pair orthogonal (see kOneSidedJacobiTolEps)
+};
+
+/// One-sided Jacobi SVD of a 3x3 (Hestenes 1958, "Inversion of matrices by biorthogonalization";
+/// accuracy: Demmel & Veselic 1992, "Jacobi's method is more accurate than QR").
+/// Phase 1 (sweeps): A = X, V = I; for each pair (p, q) in cyclic order (0,1), (0,2), (1,2) with
+///   alpha = |a_p|^2, beta = |a_q|^2, gamma = a_p . a_q and |gamma| > 8 eps sqrt(alpha) sqrt(beta):
+///   zeta = (beta - alpha) / (2 gamma), t = sign(zeta) / (|zeta| + sqrt(1 + zeta^2)) (the smaller root,
+///   so the rotation is at most 45 degrees; t = 1 / (2 zeta) once zeta^2 >= 1/eps, where the two agree
+///   and zeta^2 could overflow), c = 1 / sqrt(1 + t^2), s = c t, and
+///   [a_p a_q] <- [a_p a_q] [c s; -s c], the same for [v_p v_q]. This makes a_p . a_q = 0. Stops after a
+///   sweep with no rotation, or after kOneSidedJacobiMaxSweeps.
+/// Phase 2 (sort): sigma_i = |a_i|, columns of A and V permuted together so sigma is descending.
+/// X^T X is never formed, so the condition number is not squared: each rotation is backward stable
+/// for the two columns it touches, W = (X + E) V with ||E||_F <= O(eps) ||X||_F, and the singular values
+/// are accurate to O(eps) sigma_1 (and relatively, for X = B D with B well conditioned).
+/// Preconditions: x finite and power-of-two normalised (largest |x_ij| in [0.5, 1)), so that squared
+///   column norms neither overflow nor, for the columns that matter, underflow.
+/// Degenerate input: a zero column gets sigma = 0 and is never rotated; X == 0 gives V = I, W = 0.
+/// See also rankDeficientPolar, spectralDecompose (two-sided Jacobi on a symmetric matrix).
+template <class Scalar> OneSidedJacobiSvd<Scalar> oneSidedJacobiSvd(const Mat3<Scalar>& x);
+
+/// Q S = X with Q orthogonal and S symmetric PSD, for any finite X that polarDecompose sends here
+/// (see polar.hpp, Phase 3): the SVD above on the power-of-two-normalised X; u_1 = w_1 / sigma_1;
+/// u_2 = w_2 / |w_2| (w_2 re-orthogonalised against u_1) if sigma_2 > 8 eps sigma_1, else any unit
+/// vector perpendicular to u_1; u_3 = +-u_1 x u_2, on the side of w_3 if sigma_3 > 8 eps sigma_1
+/// (then det Q = sign det X), else with the sign of det V so that det Q = +1 (a numerically
+/// rank-deficient X has no hand: the unmirrored choice); Q = U V^T, S = sym(Q^T X).
 ///   status singular, converged true, iterations 0. X == 0 gives Q = I, S = 0.
+/// Accuracy: Q S - X = Q skew(Q^T X), whose entries are the dropped sigma_i (each <= 8 eps sigma_1),
+///   the columns' residual non-orthogonality (<= 8 eps) and the rotations' rounding: O(eps) ||X||_F
+///   whatever the spread of the singular values. S's eigenvalues are sigma_1, sigma_2, sigma_3 up to
+///   O(eps) sigma_1, the dropped ones possibly negative (at worst -8 eps sigma_1 each).
 /// Preconditions: X finite (polarDecompose checks it first).
-/// See also polarDecompose.
+/// Degenerate input: X whose third singular value is above the threshold (affineDecompose's recovery
+///   from an indefinite Newton stretch, or rcond just below 8 eps) keeps its hand: det Q may be -1.
+/// See also polarDecompose, oneSidedJacobiSvd.
 template <class Scalar> PolarResult<Scalar> rankDeficientPolar(const Mat3<Scalar>& x);
 
 }  // namespace skewlab::decompose_detail

@@ -138,7 +138,13 @@ template <class Scalar> SpectralResult<Scalar> qrIteration(const Mat3<Scalar>& s
     a = symmetricPart(a);      // keep the rounding from drifting the problem away from symmetric
     u = u * qr.Q;
   }
-  out.U = u;
+  // Up to 20 accumulated QR steps leave U orthogonal only to ~66 eps (unshifted, at the cap):
+  // re-orthonormalise (Gram-Schmidt, third column by cross product on the side it was) so that
+  // U^T U = I to a few eps whatever the step count.
+  const Vec3<Scalar> u0 = glm::normalize(u[0]);
+  const Vec3<Scalar> u1 = glm::normalize(u[1] - glm::dot(u0, u[1]) * u0);
+  const Vec3<Scalar> u2 = glm::cross(u0, u1);
+  out.U = Mat3<Scalar>(u0, u1, glm::dot(u2, u[2]) < Scalar(0) ? -u2 : u2);
   out.k = Vec3<Scalar>(a[0][0], a[1][1], a[2][2]);
   return out;
 }

@@ -216,9 +216,11 @@ ParsedRotation rotation(const Json& value, const JsonPath& path) {
     if (!q.contains(k)) invalid(qp, describe(qp) + " is missing \"" + k + "\"");
   Quat<float> out(finiteNumber(q["w"], child(qp, "w")), finiteNumber(q["x"], child(qp, "x")),
                   finiteNumber(q["y"], child(qp, "y")), finiteNumber(q["z"], child(qp, "z")));
-  const float norm = glm::length(out);
-  if (!(norm > 1e-6f)) invalid(qp, describe(qp) + " has zero length and is not a rotation");
-  return {out / norm, RotationForm::quaternion};
+  // Normalised in double: the float length of a component near 1e37 overflows to inf (and q / inf = 0).
+  const Quat<double> wide(out);
+  const double norm = glm::length(wide);
+  if (!(norm > 1e-6)) invalid(qp, describe(qp) + " has zero length and is not a rotation");
+  return {Quat<float>(wide / norm), RotationForm::quaternion};
 }
 
 struct RawNode {

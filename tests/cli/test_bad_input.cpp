@@ -106,11 +106,36 @@ TEST_CASE("bad input row: app without a display and without --frames -> exit 1, 
 
 TEST_CASE("bad input row: no usable OSMesa context -> exit 1, one line") {
   // MESA_GL_VERSION_OVERRIDE=2.1 makes Mesa refuse the OpenGL 3.3 core context skewlab asks for,
-  // which is what a missing or too-old OSMesa looks like to skewlab. (GALLIUM_DRIVER=nonexistent
-  // crashes inside Mesa instead, and LIBGL_DRIVERS_PATH does not affect OSMesa's built-in llvmpipe.)
+  // which is what a missing or too-old OSMesa looks like to skewlab. (LIBGL_DRIVERS_PATH does not
+  // affect OSMesa's built-in llvmpipe; GALLIUM_DRIVER has its own row below.)
   const auto dir = scratch("osmesa");
   const auto r = run("render --scene abc --size 64x64 --output " + (dir / "x.png").string(), "MESA_GL_VERSION_OVERRIDE=2.1");
   expectOneLineError(r, 1, "could not create an OSMesa OpenGL 3.3 core context");
   CHECK_FALSE(std::filesystem::exists(dir / "x.png"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("bad input row: GALLIUM_DRIVER naming a driver OSMesa cannot use -> exit 1, one line, no crash") {
+  // Mesa 22's OSMesa dereferences the missing screen of an unknown (or unusable, e.g. zink here)
+  // GALLIUM_DRIVER inside OSMesaCreateContextAttribs (SIGSEGV, exit 139); skewlab refuses the value
+  // before calling Mesa (app/headless/osmesa_context.cpp). Both render and the headless app go through it.
+  const auto dir = scratch("gallium");
+  for (const char* driver : {"nonexistent", "zink"}) {
+    const auto r = run("render --scene abc --size 64x64 --output " + (dir / "x.png").string(),
+                       std::string("GALLIUM_DRIVER=") + driver);
+    expectOneLineError(r, 1, std::string("GALLIUM_DRIVER=\"") + driver + "\" is not a driver skewlab can render with");
+  }
+  const auto app = run("app --frames 1 --screenshot " + (dir / "app.png").string(), "GALLIUM_DRIVER=nonexistent");
+  expectOneLineError(app, 1, "use llvmpipe or softpipe, or unset it");
+  CHECK_FALSE(std::filesystem::exists(dir / "x.png"));
+  CHECK_FALSE(std::filesystem::exists(dir / "app.png"));
+  // The two software rasterisers (and an empty value, Mesa's default order) still render.
+  for (const char* driver : {"llvmpipe", "softpipe", ""}) {
+    const auto ok = run("render --scene abc --size 64x64 --output " + (dir / "ok.png").string(),
+                        std::string("GALLIUM_DRIVER=") + driver);
+    CHECK_MESSAGE(ok.exitCode == 0, driver, ": ", ok.err);
+    CHECK(std::filesystem::exists(dir / "ok.png"));
+    std::filesystem::remove(dir / "ok.png");
+  }
   std::filesystem::remove_all(dir);
 }

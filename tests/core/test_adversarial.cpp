@@ -2,8 +2,8 @@
 // see kTotal) from nasty families, in float and double, each checked against the contract in
 // tests/fuzz/decompose_invariants.hpp (finite parts, iteration caps, statuses, rotations, the
 // reconstruction bound, the hand). Counts per family and status are printed (MESSAGE) for CI logs.
-// The "regression" cases at the end are minimal reproducers of bugs found by fuzzing; they fail until
-// core/decompose is fixed (see the issue 7 report for the fixes).
+// The "regression" cases at the end are minimal reproducers of bugs found by fuzzing; each failed
+// before its fix in core/decompose (see the issue 7 report for the fixes).
 #include "test_decompose_helpers.hpp"
 
 #include "../fuzz/decompose_invariants.hpp"
@@ -39,7 +39,8 @@ struct FamilyStats {
   std::map<std::string, int> statuses;
   int handChecked = 0, wrongHand = 0, polarChecked = 0, polarFar = 0, knownSubnormal = 0;
   int maxPolar = 0, maxSpectral = 0;
-  double worstReconPerEps = 0;  // ok results only
+  double worstReconPerEps = 0;          // ok results only
+  double worstSingularReconPerEps = 0;  // singular results only (polar.hpp Phase 3)
 };
 
 template <class Scalar> Mat4<Scalar> affineOf(const Mat3<double>& x, const Vec3<double>& t) {
@@ -165,6 +166,8 @@ template <class Scalar> void runFamilies(int budget) {
           break;
         case Expect::any: break;
       }
+      if (d.status == DecomposeStatus::singular)
+        st.worstSingularReconPerEps = std::max(st.worstSingularReconPerEps, double(rep.reconstruction) / eps);
       if (d.status == DecomposeStatus::ok) {
         st.worstReconPerEps = std::max(st.worstReconPerEps, double(rep.reconstruction) / eps);
         if (rep.handChecked) {
@@ -198,6 +201,7 @@ template <class Scalar> void runFamilies(int budget) {
             " | Q vs reference " + std::to_string(st.polarChecked) + ", far " + std::to_string(st.polarFar) +
             " | max polar its " + std::to_string(st.maxPolar) + ", max spectral " + std::to_string(st.maxSpectral) +
             " | worst ok recon/eps " + std::to_string(st.worstReconPerEps) +
+            " | worst singular recon/eps " + std::to_string(st.worstSingularReconPerEps) +
             (st.knownSubnormal ? " | singular only via the subnormal issue: " + std::to_string(st.knownSubnormal) : "");
     MESSAGE(line);
     CHECK(failures == 0);
@@ -221,7 +225,7 @@ TEST_CASE("adversarial matrices: every family, float and double, against the dec
   MESSAGE(took);
 }
 
-// ---- Regression tests: minimal reproducers of bugs found by tests/fuzz (fail until fixed). ----
+// ---- Regression tests: minimal reproducers of bugs found by tests/fuzz (each failed before its fix). ----
 
 TEST_CASE_TEMPLATE("regression (issue 7, fuzz): a well-conditioned X in the subnormal range is ok, not singular",
                    Scalar, float, double) {
@@ -245,13 +249,12 @@ TEST_CASE("regression (issue 7, fuzz): plain Newton capped on a tiny X reports n
   CHECK(toString(d.status) == "not_converged");
 }
 
-// KNOWN BUG, still open (issue 7 note): fixing it needs one-sided (Hestenes) Jacobi on X itself.
-// may_fail keeps it running and reporting its figure without turning CI red.
-TEST_CASE("regression (issue 7, fuzz): the rank-deficient path reconstructs X to working precision" *
-          doctest::may_fail()) {
-  // Numerically rank 2 with spread singular values (1, 1e-6, ~eps): Jacobi on X^T X squares them, so
-  // the eigenvector for 1e-12 is mixed with the null vector by ~eps / 1e-12 and Q S misses X by
-  // ~eps / 1e-6 (measured ~1.5e5 eps) instead of the documented "working precision".
+// Fixed by the one-sided Jacobi SVD on X itself in rank_deficient_polar.cpp (the old construction
+// measured 3.2e5 eps here).
+TEST_CASE("regression (issue 7, fuzz): the rank-deficient path reconstructs X to working precision") {
+  // Numerically rank 2 with spread singular values (1, 1e-6, ~eps): Jacobi on X^T X squared them, so
+  // the eigenvector for 1e-12 was mixed with the null vector by ~eps / 1e-12 and Q S missed X by
+  // ~eps / 1e-6 instead of the documented "working precision".
   RandomMatrices rnd(77);
   double worst = 0;
   int singular = 0;
@@ -265,7 +268,11 @@ TEST_CASE("regression (issue 7, fuzz): the rank-deficient path reconstructs X to
   }
   MESSAGE("singular " << singular << "/2000; worst singular-path reconstruction / eps: " << worst / kEps<double>);
   REQUIRE(singular > 0);
-  CHECK(worst <= 128 * kEps<double>);
+  // 64 eps = 32 eps for Phase 3's Q S = X (its budget in test_rank_deficient_polar.cpp: the dropped
+  // ~eps singular value, the columns' <= 11 eps non-orthogonality, the rotations' and Q^T X's rounding)
+  // + 32 eps for the spectral step and the five-factor product (<= 17 eps on the adversarial ok
+  // families, so 2x). Measured 6.9 eps; no term depends on the spread s_1 / s_2 any more.
+  CHECK(worst <= 64 * kEps<double>);
 }
 
 // The decompose fuzzer's find: every entry ~ -1.56e197, a nearly rank-1 X with det > 0.
@@ -299,4 +306,52 @@ TEST_CASE("regression (issue 7, fuzz): a nearly rank-1 X with kappa_F ~ 1e12 kee
 TEST_CASE("regression (issue 7, fuzz): the nearly rank-1 X above is ok, not singular") {
   const Mat4<double> m = nearlyRankOneFuzzMatrix();
   CHECK(toString(affineDecompose(m).status) == "ok");
+}
+
+// Found by skewlab_fuzz_decompose (the checker's SVD-based kappa_F): a mirrored, nearly rank-1 X with
+// s = (1, 5.3e-13, 2.9e-13) ||X|| and kappa_F = 3.9e12. Newton's stretch comes out indefinite (the
+// polar factor's condition ~1 / (s2 + s3) ~ 1e12), affineDecompose recovers through the rank-deficient
+// path, and that path used to force det Q = +1 although s3 ~ 1300 eps s1 is well above its drop
+// threshold: f = +1 with k = -2.9e-13 ||X|| (S not PSD). Fixed in rank_deficient_polar.cpp: a kept
+// third singular value keeps X's hand.
+TEST_CASE("regression (issue 7, fuzz): the rank-deficient path keeps the hand of a mirrored X with s3 > 8 eps s1") {
+  const double v[16] = {0x0.00000000000ecp-1022, 0x0.00000007a0036p-1022, -0x1p+897, 0, 0x1.a7a7a7a7ab6ffp+936,
+                        0x1.a7a7a7a7a7a7ap+936, 0x1.a7a7a7a7a7a7ap+936, 0, 0x1.a7a7a7a7a7a7ap+936, 0x1.a7a7a7a7a7a7ap+936,
+                        0x1.a7a7a7a7a3f7ap+936, 0, 0x1.a7a7a7a7a7a7ap+936, 0x1.a7a7a7a7a7a7ap+936, 0x1.00000007a7a7ap-1015, 1};
+  Mat4<double> m;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) m[c][r] = v[c * 4 + r];
+  const AffineDecomposition<double> d = affineDecompose(m);
+  const InvariantReport rep = checkDecomposition(m, d);
+  CHECK(rep.det < 0);
+  CHECK(d.f == -1.0);
+  // The contract's singular bound on -min(k): 128 eps ||X||_F (decompose_invariants.hpp).
+  CHECK(double(std::min({d.k.x, d.k.y, d.k.z})) >= -128 * kEps<double> * double(rep.normX));
+  CHECK(rep.violation == nullptr);
+}
+
+// Found by skewlab_fuzz_decompose with the checker's SVD-based kappa_F: plain Newton on a nearly
+// rank-1 X at a large scale. X^-T is negligible against X there, so Q_1 = X / 2 exactly; the loop
+// inverted Q_1 through the adjugate, whose determinant cancels to exactly 0 for this X, and the guard
+// fell back to the rank-deficient path: status singular for kappa_F = 5.0e9, where the contract
+// (decompose_invariants.hpp) requires a non-singular status (plain Newton, which needs ~log2(1e144)
+// steps here, reports not_converged). plainNewton now inverts the power-of-two-normalised iterate by
+// pivoted elimination.
+TEST_CASE("regression (issue 7, fuzz): plain Newton on a nearly rank-1 X at scale 1e144 is not called singular") {
+  const double a = -0x1.dddddddddddddp+478;
+  Mat4<double> m(1.0);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) m[c][r] = a;
+  m[1][1] = -0x1.ddddddd48ddddp+478;
+  m[2][2] = -0x1.ddddddfdd0007p+478;
+  m[3][0] = 0x0.00000000000ffp-1022;
+  AffineOptions options;
+  options.polar.method = PolarMethod::newton;
+  options.spectral.method = SpectralMethod::qr;
+  options.spectral.qrShift = false;
+  const AffineDecomposition<double> d = affineDecompose(m, options);
+  const InvariantReport rep = checkDecomposition(m, d, options);
+  CHECK(rep.kappa < 1e10L);
+  CHECK(toString(d.status) != "singular");
+  CHECK(rep.violation == nullptr);
 }

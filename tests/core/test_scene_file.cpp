@@ -1,4 +1,5 @@
 // Scene files: round trip, every kind of malformed file, and saves that cannot lose data.
+#include <limits>
 #include <doctest/doctest.h>
 
 #include "test_support.hpp"
@@ -110,6 +111,23 @@ TEST_CASE("loading sorts parents before children and normalises quaternions") {
   CHECK(h[2].rotationForm == RotationForm::quaternion);
   CHECK(h[2].local.rotation.w == doctest::Approx(1.0f));
   CHECK(h[0].shape.height == 0.5f);
+}
+
+// Found by skewlab_fuzz_scene_json: a component near 1e37 made the float length overflow to inf, so
+// the stored quaternion became q / inf = 0 and the saved file could not be loaded again.
+TEST_CASE("a quaternion with a huge component normalises, saves and loads again") {
+  const std::string text = R"({"format": "skewlab-scene", "version": 1, "name": "q", "nodes": [
+    {"name": "K", "parent": null, "rotation": {"quaternion": {"w": 2.2e37, "x": 0.5, "y": 0.1, "z": 0.5}}}]})";
+  const SceneLoadResult r = parseScene(text, "huge.json");
+  REQUIRE_MESSAGE(r, r.error);
+  const Quat<float> q = r.scene->hierarchy[0].local.rotation;
+  // The other components are ~0.5 / 2.2e37 = 2.3e-38: the result is (1, 0, 0, 0) to float rounding.
+  CHECK(q.w == 1.0f);
+  CHECK(std::abs(q.x) < 1e-37f);
+  CHECK(std::abs(q.z) < 1e-37f);
+  const SceneLoadResult back = parseScene(serializeScene(*r.scene), "mem");
+  REQUIRE_MESSAGE(back, back.error);
+  CHECK(back.scene->hierarchy[0].local.rotation.w == 1.0f);
 }
 
 TEST_CASE("each kind of malformed scene gives one clear error with its position") {

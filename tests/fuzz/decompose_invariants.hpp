@@ -4,6 +4,10 @@
 // suite tests/core/test_adversarial.cpp (which CHECKs it). Reference quantities (det X, ||X||_F,
 // kappa_F = ||X||_F ||X^-1||_F, the reconstruction) are computed in long double (x86-64: 64-bit
 // mantissa, exponent range 1e+-4932) from the exact input, independently of core's arithmetic.
+// kappa_F and det X come from a long-double one-sided Jacobi SVD of X written here (singular values
+// accurate to ~1e-19 sigma_1), not from cofactors: the adjugate and determinant of a nearly rank-1 X
+// cancel (error ~eps ||X||^3 rather than eps ||X|| ||adj X||), which made kappa_F, and so the rules
+// below, unreliable exactly where the fuzzer looks.
 //
 // Tolerances, in units of the scalar type's eps:
 //  * orthogonality ||R^T R - I||_F, ||U^T U - I||_F <= 64 eps; |det R - 1|, |det U - 1| <= 96 eps.
@@ -18,10 +22,13 @@
 //    (kappa_F >= kappa_2). The 64 eps is the rounding of the five-factor product and of Jacobi's
 //    backward error (~15 eps + a few eps, as in test_decompose_properties.cpp). The absolute
 //    64 denorm_min is the floor of S's entries when X is near the subnormal range. Status singular:
-//    (64 + 64) eps (the rank-deficient path is Q S = X to working precision: the dropped directions
-//    carry <= 8 eps s_1 each, see polar.hpp), no kappa term. The same bound limits -min(k).
-//  * hand: for status ok and kappa_F < 1 / (1e3 eps) the determinant's sign is certain (long double
-//    det has relative error ~1e-19 kappa, and a matrix that far from singular has a definite hand),
+//    (64 + 64) eps (the rank-deficient path, a one-sided Jacobi SVD of X itself, is Q S = X to
+//    working precision whatever the spread of the singular values: the dropped directions carry
+//    <= 8 eps s_1 each, the columns are orthogonal to 8 eps, see rank_deficient_polar.hpp; its own
+//    test bounds Q S - X by 32 eps), no kappa term. The same bound limits -min(k).
+//  * hand: for status ok and kappa_F < 1 / (1e3 eps) the determinant's sign is certain (the SVD's
+//    sign det X is that of a matrix within ~1e-19 ||X|| of X, and a matrix that far from singular
+//    has a definite hand),
 //    so f must equal sign(det X), and a singular status there is wrong (rcond = 1/kappa_F > 1e3 eps,
 //    far above polar.hpp's rank threshold of 8 eps).
 #include <skewlab/decompose/affine.hpp>
@@ -77,6 +84,53 @@ template <class Scalar> void orthogonality(const Mat3<Scalar>& a, long double& o
   detErr = std::abs(glm::determinant(m) - 1.0L);
 }
 
+// Singular values (descending) and sign det X of a 3x3 by one-sided (Hestenes 1958) Jacobi in long
+// double: rotate column pairs until |a_p . a_q| <= 8 eps_LD |a_p| |a_q| for all three (the computed
+// dot of 3-vectors errs by ~3 eps |a_p| |a_q|, so 8 eps stops reliably), at most 40 sweeps (quadratic
+// convergence needs ~6 for a 3x3; 40 only bounds the cost). X^T X is never formed, so sigma_3 is
+// accurate to ~eps_LD sigma_1 (Demmel & Veselic 1992): kappa is right to ~1e-19 kappa, i.e. far
+// beyond 1/eps of float and double. No rescaling: the squares of finite doubles (1e+-616) and their
+// products are far inside long double's range. V is a product of rotations (det +1), so
+// sign det X = sign det W = sign det [w_1 w_2 w_3], whose columns are orthogonal: its det is
+// +-|w_1||w_2||w_3| up to ~eps_LD, never near 0 unless a column is exactly 0 (then det X = 0).
+struct SvdLd {
+  long double sigma[3];  // descending
+  int detSign;           // -1, 0 (numerically singular, see below) or +1
+};
+inline SvdLd svdLd(Mat3<long double> a) {
+  using LD = long double;
+  const LD tol = 8 * std::numeric_limits<LD>::epsilon();
+  for (int sweep = 0; sweep < 40; ++sweep) {
+    bool rotated = false;
+    for (int p = 0; p < 2; ++p)
+      for (int q = p + 1; q < 3; ++q) {
+        const LD alpha = glm::dot(a[p], a[p]), beta = glm::dot(a[q], a[q]), gamma = glm::dot(a[p], a[q]);
+        if (!(std::abs(gamma) > tol * std::sqrt(alpha) * std::sqrt(beta))) continue;
+        rotated = true;
+        const LD zeta = (beta - alpha) / (2 * gamma);
+        const LD az = std::abs(zeta);
+        const LD tAbs = az < 1 / std::numeric_limits<LD>::epsilon() ? 1 / (az + std::sqrt(1 + az * az)) : LD(0.5) / az;
+        const LD t = zeta < 0 ? -tAbs : tAbs;
+        const LD c = 1 / std::sqrt(1 + t * t), s = c * t;
+        const Vec3<LD> ap = a[p], aq = a[q];
+        a[p] = c * ap - s * aq;
+        a[q] = s * ap + c * aq;
+      }
+    if (!rotated) break;
+  }
+  SvdLd out{};
+  const LD d = glm::determinant(a);
+  out.detSign = d > 0 ? 1 : d < 0 ? -1 : 0;
+  for (int i = 0; i < 3; ++i) out.sigma[i] = std::sqrt(glm::dot(a[i], a[i]));
+  std::sort(out.sigma, out.sigma + 3, [](LD x, LD y) { return x > y; });
+  // Each rotation is backward stable to ~2 eps_LD of its columns, so over <= ~18 rotations the
+  // singular values are right to ~36 eps_LD sigma_1: one at or below 64 eps_LD sigma_1 cannot be told
+  // from 0 (exactly singular inputs land there), and X counts as singular (det 0, kappa infinite).
+  // That is kappa >= ~1.4e17, far beyond 1/eps of double (4.5e15), where every rule below is decided.
+  if (!(out.sigma[2] > 64 * std::numeric_limits<LD>::epsilon() * out.sigma[0])) out.detSign = 0;
+  return out;
+}
+
 }  // namespace invariants_detail
 
 /// Checks one result of affineDecompose(m, options) against the contract above.
@@ -120,9 +174,13 @@ InvariantReport checkDecomposition(const Mat4<Scalar>& m, const AffineDecomposit
 
   const Mat3<LD> x = ld(Mat3<Scalar>(m));
   rep.normX = frobLd(x);
-  rep.det = glm::determinant(x);
-  if (rep.det != 0) {
-    const LD normInv = frobLd(glm::inverse(x));
+  // det X = sign * s1 s2 s3 and ||X^-1||_F = sqrt(sum 1 / s_i^2) from the long-double SVD (see svdLd).
+  const SvdLd svd = svdLd(x);
+  rep.det = svd.detSign * svd.sigma[0] * svd.sigma[1] * svd.sigma[2];
+  if (svd.detSign != 0) {
+    LD invSq = 0;
+    for (LD si : svd.sigma) invSq += 1 / (si * si);
+    const LD normInv = std::sqrt(invSq);
     rep.kappa = std::isfinite(normInv) ? rep.normX * normInv : std::numeric_limits<LD>::infinity();
     rep.inverseOverflows = normInv > LD(std::numeric_limits<Scalar>::max());
   } else {
@@ -193,25 +251,9 @@ InvariantReport checkDecomposition(const Mat4<Scalar>& m, const AffineDecomposit
   const Mat3<LD> rebuilt = ld(d.F) * ld(d.R) * ld(d.U) * ld(d.K) * glm::transpose(ld(d.U));
   const LD residual = frobLd(x - rebuilt);
   rep.reconstruction = rep.normX > 0 ? residual / rep.normX : residual;
-  // Singular: the rank-deficient path takes V from Jacobi on X^T X, which squares the spread of the
-  // non-zero singular values, so today it is accurate only to ~eps s1/s2 (found by this fuzzer; see
-  // tests/core/test_adversarial.cpp for the regression test): (128 + 4 s1/s2) eps, with the rank-2
-  // condition s1/s2 estimated as ||X||_F^2 / ||adj X||_F (adj X ~ s1 s2 for rank 2), capped at 1/eps.
-  LD adjF = 0;
-  {
-    const Mat3<LD>& a = x;
-    Mat3<LD> adj;
-    for (int c = 0; c < 3; ++c)
-      for (int r = 0; r < 3; ++r) {
-        const int c1 = (c + 1) % 3, c2 = (c + 2) % 3, r1 = (r + 1) % 3, r2 = (r + 2) % 3;
-        adj[r][c] = a[c1][r1] * a[c2][r2] - a[c1][r2] * a[c2][r1];
-      }
-    adjF = frobLd(adj);
-  }
-  const LD spread = adjF > 0 ? std::min(rep.normX * rep.normX / adjF, 1 / eps) : 1 / eps;
   const LD relTol = d.status == DecomposeStatus::ok
                         ? (64 + 4 * (std::isfinite(rep.kappa) ? rep.kappa : std::numeric_limits<LD>::max() / 1e3L)) * eps
-                        : (128 + 4 * spread) * eps;
+                        : LD(128) * eps;
   const LD absTol = relTol * rep.normX + 64 * tiny;
   if (!(residual <= absTol)) return fail("reconstruction X != F R U K U^T");
   const LD minK = std::min({LD(d.k.x), LD(d.k.y), LD(d.k.z)});

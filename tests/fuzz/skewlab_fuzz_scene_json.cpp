@@ -73,11 +73,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Values survive the trip to float rounding: a quaternion is renormalised on load and printed with
   // fewer than max_digits10 digits, so the text itself is not a fixpoint (reported with issue 7; see
   // crash-4a8f09... in the report: {"quaternion": {"w": 0.5, "x": 0.5, "y": 0.5, "z": 5.5}}).
+  // The rotation survives up to the quaternion's sign: q and -q are the same rotation, and Euler
+  // angles are saved in (-180, 180], so "euler_deg": [21, 0, 238] comes back as [21, 0, -122], whose
+  // quaternion is the negation (half-angles 119 and -61 degrees; found by fuzzing, issue 7).
   for (NodeIndex i = 0; i < scene.hierarchy.size(); ++i) {
     const auto &a = scene.hierarchy[i].local, &b = again.scene->hierarchy[i].local;
     auto close = [](float x, float y) { return std::abs(x - y) <= 1e-6f * std::max({1.0f, std::abs(x), std::abs(y)}); };
     for (int k = 0; k < 3; ++k) require(close(a.position[k], b.position[k]) && close(a.scale[k], b.scale[k]));
-    for (int k = 0; k < 4; ++k) require(close(a.rotation[k], b.rotation[k]));
+    bool same = true, negated = true;
+    for (int k = 0; k < 4; ++k) {
+      same = same && close(a.rotation[k], b.rotation[k]);
+      negated = negated && close(a.rotation[k], -b.rotation[k]);
+    }
+    require(same || negated);
   }
   return 0;
 }
