@@ -31,6 +31,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -513,6 +514,7 @@ void runHierarchy(const Options& options, std::vector<Row>& rows) {
   std::printf("%-9s %-6s %12s %12s %12s %12s %12s %12s\n", "N", "depth", "chain", "trs", "decompose", "decomp-temp",
               "decomp-scalar", "recursive");
   double maxBatchDeviation = 0;
+  std::map<int, double> batchDeviationByDepth;  // the same, per chain depth (differences compound down a chain)
   for (std::size_t n : sizes) {
     if (n > options.hierarchyMax) continue;
     for (int depth : depths) {
@@ -563,8 +565,12 @@ void runHierarchy(const Options& options, std::vector<Row>& rows) {
       for (std::size_t i = 0; i < n; ++i)
         for (int c = 0; c < 4; ++c)
           for (int r = 0; r < 4; ++r)
-            maxBatchDeviation = std::max(maxBatchDeviation, double(std::abs(world[i][c][r] - reference[i][c][r])) /
-                                                                (1.0 + double(std::abs(reference[i][c][r]))));
+          {
+            const double deviation = double(std::abs(world[i][c][r] - reference[i][c][r])) /
+                                     (1.0 + double(std::abs(reference[i][c][r])));
+            maxBatchDeviation = std::max(maxBatchDeviation, deviation);
+            batchDeviationByDepth[depth] = std::max(batchDeviationByDepth[depth], deviation);
+          }
       std::printf(" %11.2fM", addRow("decompose_scalar", ts, "DecomposePolicy(BatchKernel::scalar): affineDecompose per node") / 1e6);
       // Recursive: O(N depth) products; skipped where that is > 10^8 (N = 10^6, depth 1000: ~5e8 products).
       if (double(n) * depth > 1e8) {
@@ -582,6 +588,9 @@ void runHierarchy(const Options& options, std::vector<Row>& rows) {
   std::printf("recursive skipped at N x depth > 1e8 (N = 1e6, depth = 1000: ~5e8 matrix products per update).\n");
   std::printf("decompose (automatic kernel) vs decompose_scalar: max |difference| / (1 + |entry|) over all nodes = %.3g\n",
               maxBatchDeviation);
+  std::printf("  by chain depth:");
+  for (const auto& [depth, deviation] : batchDeviationByDepth) std::printf(" %d: %.3g", depth, deviation);
+  std::printf("\n");
 }
 
 // ---------------------------------------------------------------------------------------------
