@@ -5,6 +5,7 @@ find_package(glfw3 CONFIG REQUIRED)
 
 add_library(skewlab_gui STATIC
   app_command.cpp
+  app_settings.cpp
   app_state.cpp
   factor_chain.cpp
   frame_loop.cpp

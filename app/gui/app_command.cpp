@@ -15,9 +15,9 @@ namespace skewlab::gui {
 std::string appCommandHelp() {
   std::string s =
       "usage: skewlab app [--scene abc|PATH] [--policy NAME] [--compare NAME] [--split] [--lesson NAME]\n"
-      "                   [--select NODE] [--set NODE.FIELD=VALUE]... [--play] [--size WxH]\n"
+      "                   [--select NODE] [--set NODE.FIELD=VALUE]... [--play] [--size WxH] [--text-size PERCENT]\n"
       "                   [--frames N --screenshot FILE.png [--script FILE] [--dump-state FILE.json]]\n"
-      "                   [--window-frames N --screenshot FILE.png] [--benchmark-frames N]\n\n"
+      "                   [--window-frames N [--screenshot FILE.png] [--script FILE]] [--benchmark-frames N]\n\n"
       "The interactive lesson app. Without --frames it opens a window (needs a display); with\n"
       "--frames it runs the same UI for N frames offscreen (OSMesa) and saves the last frame.\n\n"
       "  --scene SPEC          preset (" ;
@@ -32,15 +32,18 @@ std::string appCommandHelp() {
        "  --set A=V             edit a parameter first, as in 'skewlab world --set'\n"
        "  --play                start the factor-chain lesson playing\n"
        "  --size WxH            window size / headless image size (default 1280x720)\n"
+       "  --text-size PERCENT   the panels' text, 100-130 (100: 15 px at 720 lines; the window\n"
+       "                        otherwise uses View > Text size as imgui.ini remembers it)\n"
        "  --frames N            headless: run N frames (plus one warm-up frame)\n"
        "  --screenshot FILE     headless: PNG of the last frame (atomic write)\n"
-       "  --script FILE         headless: simulated input, one event per line, e.g.\n"
+       "  --script FILE         simulated input for --frames or --window-frames, one event per line, e.g.\n"
        "                          frame 2 mouse \"Inspector/rotation z\"\n"
        "                          frame 3 down left\n"
        "                          frame 5 mouse \"Inspector/rotation z\" 60 0\n"
        "                          frame 6 up left\n"
        "                          frame 8 key 2          (also: key s ctrl, text \"B2\", wheel -1)\n"
        "                          frame 9 quit           (the window's close button)\n"
+       "                          frame 9 screenshot \"after.png\"   (the frame, once drawn)\n"
        "  --dump-state FILE     JSON of scene, policy, selection and world matrices after the last frame\n"
        "  --window-frames N     window: close after N frames (with --screenshot: save the last one)\n"
        "  --benchmark-frames N  window: no vsync, time N frames, print median and 99th percentile\n\n"
@@ -94,6 +97,8 @@ int runAppCommand(std::vector<std::string> args) {
     else if (auto v = cursor.option("--dump-state")) options.dumpState = *v;
     else if (auto v = cursor.option("--window-frames"))
       options.exitAfterFrames = static_cast<int>(cli::parseInteger(*v, "--window-frames", 1, 1000000));
+    else if (auto v = cursor.option("--text-size"))
+      options.textSizePercent = static_cast<int>(cli::parseInteger(*v, "--text-size", 100, 130));
     else if (auto v = cursor.option("--benchmark-frames"))
       options.benchmarkFrames = static_cast<int>(cli::parseInteger(*v, "--benchmark-frames", 1, 1000000));
     else throw cli::UsageError("unknown argument \"" + cursor.peek() + "\"");
@@ -102,7 +107,8 @@ int runAppCommand(std::vector<std::string> args) {
   const bool headless = options.frames > 0;
   if (headless && (options.exitAfterFrames > 0 || options.benchmarkFrames > 0))
     throw cli::UsageError("--frames (headless) cannot be combined with --window-frames or --benchmark-frames");
-  if (!scriptPath.empty() && !headless) throw cli::UsageError("--script needs --frames N (it drives the headless run)");
+  if (!scriptPath.empty() && !headless && options.exitAfterFrames == 0)
+    throw cli::UsageError("--script needs --frames N (headless) or --window-frames N (the window)");
   if (!options.screenshot.empty() && !headless && options.exitAfterFrames == 0)
     throw cli::UsageError("--screenshot needs --frames N (headless) or --window-frames N (window)");
   if (headless && options.screenshot.empty() && options.dumpState.empty())

@@ -3,6 +3,8 @@
 //   runWindowed: a GLFW window, GL 3.3 core, vsync, hi-DPI through the framebuffer size; only the
 //                central view is 4x MSAA (Renderer::beginView), in both hosts.
 //   runHeadless: N frames in the OSMesa path (app/headless), input from a script, last frame -> PNG.
+// Both replay an input script (--script): headless from the first frame after a warm-up, the
+// window from its first frame, over the real GLFW input backend.
 // They do NOT parse arguments (app_command.cpp) and draw nothing themselves (frame_loop.cpp).
 #include "gui/app_state.hpp"
 #include "gui/input_script.hpp"
@@ -17,11 +19,12 @@ struct AppOptions {
   int width = 1280, height = 720;          // window size (screen coords) / headless framebuffer
   int frames = 0;                          // > 0: headless
   std::filesystem::path screenshot;        // headless: PNG of the last frame
-  std::optional<InputScript> script;
+  std::optional<InputScript> script;       // headless, or the window with exitAfterFrames
   std::filesystem::path dumpState;         // JSON of scene + policy + world after the last frame
   int benchmarkFrames = 0;                 // windowed: time this many frames, print median / p99
   std::filesystem::path screenshotAfterFrames;  // windowed smoke test: PNG after `exitAfterFrames`
   int exitAfterFrames = 0;                 // windowed: close after this many frames (0: never)
+  int textSizePercent = 0;                 // --text-size; 0: imgui.ini's (window) or 100
 };
 
 /// Outcome of a host run: exit code and one line on failure.
@@ -34,8 +37,15 @@ HostResult runWindowed(AppState& state, const AppOptions& options);
 HostResult runHeadless(AppState& state, const AppOptions& options);
 
 /// `$XDG_CONFIG_HOME/skewlab/imgui.ini`, else `~/.config/skewlab/imgui.ini` (directory created).
-/// Empty when neither variable is set or the directory cannot be created (ImGui then saves nothing).
+/// Empty when neither variable is set or the directory cannot be created (nothing is then saved).
 std::string imguiIniPath();
+
+/// imgui.ini through memory (app_settings.cpp): the app's own [skewlab][View] lines (TextSize)
+/// read into and written from `state`; the file loaded if it exists, saved atomically (empty
+/// on success, else one line). Call registerAppSettings once per ImGui context, before loading.
+void registerAppSettings(AppState& state);
+void loadImGuiSettings(const std::filesystem::path& path);
+std::string saveImGuiSettings(const std::filesystem::path& path);
 
 /// Writes {"scene": <scene JSON>, "policy", "comparePolicy", "selected", "lesson", "world": {...}}
 /// atomically. Empty on success, else one line.

@@ -7,6 +7,8 @@
 #include <skewlab/policy.hpp>
 #include <skewlab/scene.hpp>
 
+#include "render/text_layout.hpp"
+
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -99,6 +101,7 @@ struct AppState {
   bool rowVectorView = false;      // Matrices panel: show transposes (the source text's convention)
   bool lockUniformScale = false;
   bool showHelp = false;
+  int textSizePercent = 100;       // the panels' text (100: 15 px at 720 lines); kept in imgui.ini
 
   FactorChainState chain;
   PolarState polar;
@@ -121,6 +124,9 @@ struct AppState {
   std::unique_ptr<InheritancePolicy<float>> comparePolicyObject;
   WorldMatrices<float> world;
   WorldMatrices<float> compareWorld;
+
+  // ---- What the central view's text looked like last frame (sizes, lines as drawn), for --dump-state.
+  std::vector<render::PanelTextReport> viewText;
 
   // ---- Script support: where named widgets were last drawn (framebuffer pixels, centre).
   std::map<std::string, std::pair<float, float>, std::less<>> widgetCentres;

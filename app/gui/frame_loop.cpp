@@ -7,6 +7,7 @@
 #include "gui/panels.hpp"
 #include "render/camera.hpp"
 #include "render/describe_scene.hpp"
+#include "render/palette.hpp"
 
 #include <skewlab/diagnostics.hpp>
 #include <skewlab/transform.hpp>
@@ -25,6 +26,7 @@ render::DrawNode drawNode(const std::string& name, const Mat4<float>& world, Sha
   return {name, world, shape, color, diagnoseBasis(world).angleXYDeg, ghost};
 }
 
+/// A fixed-point number ("%.3f"): round-off below the last digit prints as 0, without a sign.
 std::string number(const char* format, double v) { return formatNumber(format, std::abs(v) < 5e-5 ? 0.0 : v); }
 
 const char* kDot = "  \xC2\xB7  ";
@@ -63,7 +65,9 @@ render::FrameDesc polarPanel(const AppState& s, const PolarResult<float>& p, con
   f.caption = std::string(title) + kDot + "Q_" + std::to_string(i) + " of " + std::to_string(std::max(n - 1, 0)) + kDot + "dashed: limit";
   if (i > 0 && i - 1 < static_cast<int>(p.stepNorms.size()))
     f.panelLines.push_back("||Q_" + std::to_string(i) + " \xE2\x88\x92 Q_" + std::to_string(i - 1) + "|| = " +
-                           number("%.3e", p.stepNorms[static_cast<std::size_t>(i - 1)]));
+                           // core's norm as it is: "%.3e" shows 1.788e-07, which the
+                           // fixed-point rounding of number() would print as 0
+                           formatNumber("%.3e", p.stepNorms[static_cast<std::size_t>(i - 1)]));
   else
     f.panelLines.push_back("Q_0 = X, the skewed world basis");
   f.panelLines.push_back(std::to_string(p.iterations) + " steps, " + std::string(toString(p.status)));
@@ -98,16 +102,22 @@ std::vector<render::FrameDesc> describeCentralView(const AppState& s) {
   render::SceneDescription desc;
   desc.sceneName = s.scene.name;
   desc.policyName = s.policy;
+  // The selected node's matrices line is the last one left out when a panel has too little room.
+  const auto describe = [&](const WorldMatrices<float>& world, const render::SceneDescription& d) {
+    render::FrameDesc f = render::describeScene(h, world, d);
+    if (s.selected >= 0 && static_cast<std::size_t>(s.selected) < f.panelLines.size()) f.emphasisedPanelLine = s.selected;
+    return f;
+  };
   if (s.splitView) {
     render::SceneDescription second = desc;
     second.policyName = s.comparePolicy;
-    return {render::describeScene(h, s.world, desc), render::describeScene(h, s.compareWorld, second)};
+    return {describe(s.world, desc), describe(s.compareWorld, second)};
   }
   if (s.ghostOverlay && s.comparePolicy != s.policy) {
     desc.ghostWorld = &s.compareWorld;
     desc.ghostPolicyName = s.comparePolicy;
   }
-  return {render::describeScene(h, s.world, desc)};
+  return {describe(s.world, desc)};
 }
 
 void applyAppStyle(float scale) {
@@ -116,28 +126,33 @@ void applyAppStyle(float scale) {
   style = ImGuiStyle();
   ImGui::StyleColorsLight(&style);
   style.WindowRounding = 0.0f;
-  style.FrameRounding = 3.0f;
-  style.GrabRounding = 3.0f;
+  // Square frames and grabs: ImGui draws a rounded one as a polygon with a one-pixel
+  // anti-aliased fringe (some twenty thin triangles), a square one as two triangles. On llvmpipe
+  // the panels' hundred-odd rounded fields, buttons and sliders cost 1-3 ms of CPU a frame.
+  style.FrameRounding = 0.0f;
+  style.GrabRounding = 0.0f;
   style.WindowBorderSize = 1.0f;
   style.FramePadding = ImVec2(6.0f, 3.0f);
   style.ItemSpacing = ImVec2(7.0f, 5.0f);
-  style.Colors[ImGuiCol_WindowBg] = ImVec4(0.965f, 0.965f, 0.965f, 1.0f);
+  const glm::vec4 panel = render::palette::kPanelBackground;  // the hosts clear to it (see beginFixedWindow)
+  style.Colors[ImGuiCol_WindowBg] = ImVec4(panel.r, panel.g, panel.b, 1.0f);
   style.Colors[ImGuiCol_TitleBgActive] = style.Colors[ImGuiCol_TitleBg];
   style.ScaleAllSizes(scale);
 }
 
 void drawAppFrame(AppState& state, render::Renderer& renderer, const render::OverlayFonts& fonts, int width, int height,
                   float dtSeconds) {
-  ImGui::PushFont(fonts.small);
+  ImGui::PushFont(fonts.ui);
   handleShortcuts(state);
   advanceAnimations(state, dtSeconds);
   evaluate(state);
 
   const float W = static_cast<float>(width), H = static_cast<float>(height);
   const float s = H / 720.0f;
+  const float text = s * fonts.uiScale;  // the side panels grow with their text, up to a cap
   const float bar = ImGui::GetFrameHeight();
-  const float leftW = std::round(std::clamp(285.0f * s, 200.0f, W * 0.28f));
-  const float rightW = std::round(std::clamp(410.0f * s, 260.0f, W * 0.36f));
+  const float leftW = std::round(std::clamp(285.0f * text, 200.0f, W * 0.28f));
+  const float rightW = std::round(std::clamp(410.0f * text, 260.0f, W * 0.36f));
   const float top = bar, bottom = H - bar;
   const float bodyH = bottom - top;
 
@@ -145,7 +160,7 @@ void drawAppFrame(AppState& state, render::Renderer& renderer, const render::Ove
   const float hierarchyH = std::round(bodyH * 0.36f);
   showHierarchyPanel(state, {0.0f, top, leftW, hierarchyH});
   showInspectorPanel(state, {0.0f, top + hierarchyH, leftW, bodyH - hierarchyH});
-  const float policyH = std::round(bodyH * 0.31f);
+  const float policyH = std::round(bodyH * 0.31f * std::max(1.0f, fonts.uiScale));  // its summary must show
   showPolicyPanel(state, {W - rightW, top, rightW, policyH});
   showLessonTabs(state, {W - rightW, top + policyH, rightW, bodyH - policyH});
   showStatusBar(state, {0.0f, bottom, W, bar});
@@ -179,10 +194,15 @@ void drawAppFrame(AppState& state, render::Renderer& renderer, const render::Ove
     renderer.drawFrame(panels[static_cast<std::size_t>(i)], {x0, viewY, x1 - x0, viewH}, {width, height}, overlay, shared);
   }
   renderer.endView();
-  for (int i = 1; i < count; ++i) {  // dividers between side-by-side panels
+  state.viewText = renderer.textReports();
+  // Dividers between side-by-side panels, clipped to the view (the status bar below draws no
+  // background quad that would hide the line's end).
+  overlay.drawList->PushClipRect(ImVec2(static_cast<float>(viewX), top), ImVec2(static_cast<float>(viewX + viewW), bottom));
+  for (int i = 1; i < count; ++i) {
     const float x = static_cast<float>(viewX + viewW * i / count);
     overlay.drawList->AddLine(ImVec2(x, top), ImVec2(x, bottom), IM_COL32(160, 160, 160, 255), 2.0f * s);
   }
+  overlay.drawList->PopClipRect();
   ImGui::PopFont();
   ++state.frameIndex;
 }

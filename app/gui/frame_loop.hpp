@@ -21,7 +21,8 @@ std::vector<render::FrameDesc> describeCentralView(const AppState& state);
 void drawAppFrame(AppState& state, render::Renderer& renderer, const render::OverlayFonts& fonts, int width, int height,
                   float dtSeconds);
 
-/// The app's Dear ImGui style (light, to sit with the white canvas), scaled by framebuffer height.
+/// The app's Dear ImGui style (light, to sit with the white canvas), scaled by framebuffer height
+/// / 720 times the panels' text size (AppState::textSizePercent / 100).
 void applyAppStyle(float scale);
 
 }  // namespace skewlab::gui

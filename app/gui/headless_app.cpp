@@ -37,11 +37,18 @@ HostResult runHeadless(AppState& state, const AppOptions& options) {
     // Headless runs never read or write imgui.ini (the layer leaves IniFilename unset): the same
     // script gives the same pixels on every machine.
     useGlfwKeyCodesInImGui();
-    applyAppStyle(static_cast<float>(options.height) / 720.0f);
+    if (options.textSizePercent > 0) state.textSizePercent = options.textSizePercent;
+    int stylePercent = 0;
 
     const auto frame = [&](float dt) {
+      // The text size (View > Text size, Ctrl+=): fonts on the next atlas build, style now.
+      layer.layer->setUiScale(static_cast<float>(state.textSizePercent) / 100.0f);
+      if (state.textSizePercent != stylePercent) {
+        applyAppStyle(static_cast<float>(options.height) / 720.0f * static_cast<float>(state.textSizePercent) / 100.0f);
+        stylePercent = state.textSizePercent;
+      }
       target.target->bind();
-      const glm::vec4 bg = render::palette::kBackground;
+      const glm::vec4 bg = render::palette::kPanelBackground;  // behind the panels (they draw none)
       gl.ClearColor(bg.r, bg.g, bg.b, 1.0f);
       gl.Clear(render::gl::COLOR_BUFFER_BIT);
       const render::OverlayFonts& fonts = layer.layer->beginFrame(options.width, options.height);
@@ -53,14 +60,19 @@ HostResult runHeadless(AppState& state, const AppOptions& options) {
     frame(0.0f);
     std::string scriptError;
     for (int i = 0; i < options.frames && result.error.empty(); ++i) {
+      ScriptFrameActions actions;
+      if (options.script) actions = applyScriptFrame(*options.script, i, state.widgetCentres, scriptError);
       // A script's `quit` is the window's close button: the same request, the same question.
-      if (options.script && applyScriptFrame(*options.script, i, state.widgetCentres, scriptError)) requestQuit(state);
+      if (actions.closeWindow) requestQuit(state);
       frame(1.0f / 60.0f);
+      for (const std::filesystem::path& shot : actions.screenshots)
+        if (const headless::PngWriteResult written = headless::writePng(shot, target.target->read()); !written)
+          result = {1, written.error};
       if (state.requests.screenshot) {
         state.requests.screenshot = false;
         const std::filesystem::path path = nextScreenshotPath(state.screenshotDirectory);
         const headless::PngWriteResult written = headless::writePng(path, target.target->read());
-        state.status = written ? "screenshot: " + std::filesystem::absolute(path).string() : written.error;
+        state.status = written ? "screenshot: " + std::filesystem::absolute(path).lexically_normal().string() : written.error;
       }
       if (state.requests.quit) break;
     }

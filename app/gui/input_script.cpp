@@ -87,6 +87,7 @@ int keyCodeFromName(const std::string& raw) {
       {"up", GLFW_KEY_UP},         {"down", GLFW_KEY_DOWN},     {"enter", GLFW_KEY_ENTER},
       {"escape", GLFW_KEY_ESCAPE}, {"tab", GLFW_KEY_TAB},       {"backspace", GLFW_KEY_BACKSPACE},
       {"delete", GLFW_KEY_DELETE}, {"home", GLFW_KEY_HOME},     {"end", GLFW_KEY_END},
+      {"equal", GLFW_KEY_EQUAL},   {"minus", GLFW_KEY_MINUS},
       {"ctrl", GLFW_KEY_LEFT_CONTROL}, {"shift", GLFW_KEY_LEFT_SHIFT}, {"alt", GLFW_KEY_LEFT_ALT},
   };
   for (const auto& [n, code] : kNamed)
@@ -171,13 +172,19 @@ ScriptParseResult parseInputScript(const std::string& text, const std::string& s
       if (args != 0) return fail("quit takes no arguments");
       e.kind = ScriptEvent::Kind::closeWindow;
       script.events.push_back(e);
+    } else if (verb == "screenshot") {
+      if (args != 1) return fail("screenshot needs one \"FILE.png\"");
+      if (std::filesystem::path(w[3]).extension() != ".png") return fail("screenshot wants a .png file, not \"" + w[3] + "\"");
+      e.kind = ScriptEvent::Kind::screenshot;
+      e.text = w[3];
+      script.events.push_back(e);
     } else if (verb == "text") {
       if (args != 1) return fail("text needs one \"quoted string\"");
       e.kind = ScriptEvent::Kind::text;
       e.text = w[3];
       script.events.push_back(e);
     } else {
-      return fail("unknown event \"" + verb + "\" (mouse, down, up, click, wheel, key, keydown, keyup, text, quit)");
+      return fail("unknown event \"" + verb + "\" (mouse, down, up, click, wheel, key, keydown, keyup, text, quit, screenshot)");
     }
   }
   std::stable_sort(script.events.begin(), script.events.end(),
@@ -193,11 +200,11 @@ ScriptParseResult loadInputScript(const std::filesystem::path& path) {
   return parseInputScript(text.str(), path.string());
 }
 
-bool applyScriptFrame(const InputScript& script, int frame,
-                      const std::map<std::string, std::pair<float, float>, std::less<>>& widgets,
-                      std::string& error) {
+ScriptFrameActions applyScriptFrame(const InputScript& script, int frame,
+                                    const std::map<std::string, std::pair<float, float>, std::less<>>& widgets,
+                                    std::string& error) {
   ImGuiIO& io = ImGui::GetIO();
-  bool closeWindow = false;
+  ScriptFrameActions actions;
   for (const ScriptEvent& e : script.events) {
     if (e.frame != frame) continue;
     switch (e.kind) {
@@ -231,10 +238,26 @@ bool applyScriptFrame(const InputScript& script, int frame,
         for (unsigned c : cps) io.AddInputCharacter(c);
         break;
       }
-      case ScriptEvent::Kind::closeWindow: closeWindow = true; break;
+      case ScriptEvent::Kind::closeWindow: actions.closeWindow = true; break;
+      case ScriptEvent::Kind::screenshot: actions.screenshots.emplace_back(e.text); break;
     }
   }
-  return closeWindow;
+  return actions;
+}
+
+void ScriptedPointer::restore() const {
+  if (!active) return;
+  ImGuiIO& io = ImGui::GetIO();
+  io.MousePos = ImVec2(x, y);
+  for (int b = 0; b < 3; ++b) io.MouseDown[b] = down[b];
+}
+
+void ScriptedPointer::capture() {
+  const ImGuiIO& io = ImGui::GetIO();
+  active = active || io.MousePos.x > -1e30f;
+  x = io.MousePos.x;
+  y = io.MousePos.y;
+  for (int b = 0; b < 3; ++b) down[b] = io.MouseDown[b];
 }
 
 void useGlfwKeyCodesInImGui() {

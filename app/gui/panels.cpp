@@ -103,13 +103,48 @@ void factor3(const char* name, const char* meaning, const Mat3<float>& m, bool t
   ImGui::PopID();
 }
 
+/// A panel of the fixed layout. It draws no background quad: the host clears the framebuffer to
+/// the panel colour (palette::kPanelBackground, ImGui's WindowBg), the same pixels, and the
+/// panels never overlap the scene view. On llvmpipe the four full-height blended, textured
+/// background quads were a third of a frame's rasterisation.
 void beginFixedWindow(const char* name, PanelRect r, ImGuiWindowFlags extra = 0) {
   ImGui::SetNextWindowPos(ImVec2(r.x, r.y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(r.width, r.height), ImGuiCond_Always);
+  // Alpha 0, not ImGuiWindowFlags_NoBackground: that flag also drops the window's border.
+  ImGui::SetNextWindowBgAlpha(0.0f);
   ImGui::Begin(name, nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | extra);
 }
 
+/// BeginMenu / MenuItem that input scripts can address as "Menu/<label>". An open menu's popup
+/// takes over the last-item rectangle, so a menu's label is remembered while it is closed.
+bool beginMenu(AppState& state, const char* label) {
+  const bool open = ImGui::BeginMenu(label);
+  if (!open) remember(state, std::string("Menu/") + label);
+  return open;
+}
+
+bool menuItem(AppState& state, const char* label, const char* shortcut = nullptr, bool selected = false) {
+  const bool clicked = ImGui::MenuItem(label, shortcut, selected);
+  remember(state, std::string("Menu/") + label);
+  return clicked;
+}
+
+bool menuToggle(AppState& state, const char* label, bool* value) {
+  const bool clicked = ImGui::MenuItem(label, nullptr, value);
+  remember(state, std::string("Menu/") + label);
+  return clicked;
+}
+
 bool hasSelection(const AppState& s) { return s.selected >= 0 && s.selected < s.scene.hierarchy.size(); }
+
+/// SameLine() when a radio button or checkbox labelled `label` still fits on this line, so a
+/// pair of them wraps instead of being clipped (a narrow window, a large View > Text size).
+void sameLineIfFits(const char* label) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float need = style.ItemSpacing.x + ImGui::GetFrameHeight() + style.ItemInnerSpacing.x + ImGui::CalcTextSize(label).x;
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  if (ImGui::GetItemRectMax().x + need <= right) ImGui::SameLine();
+}
 
 }  // namespace
 
@@ -118,44 +153,55 @@ bool hasSelection(const AppState& s) { return s.selected >= 0 && s.selected < s.
 //-----------------------------------------------------------------------------
 void showMainMenuBar(AppState& state) {
   if (!ImGui::BeginMainMenuBar()) return;
-  if (ImGui::BeginMenu("Scene")) {
-    if (ImGui::BeginMenu("Presets")) {
+  if (beginMenu(state, "Scene")) {
+    if (beginMenu(state, "Presets")) {
       for (std::string_view name : presetNames()) {
         const std::string n(name);
-        if (ImGui::MenuItem(n.c_str(), nullptr, state.scene.name == n && state.scenePath.empty()))
-          requestPreset(state, n);
+        if (menuItem(state, n.c_str(), nullptr, state.scene.name == n && state.scenePath.empty())) requestPreset(state, n);
       }
       ImGui::EndMenu();
     }
     tip("Built-in lesson scenes from core (skewlab::presetNames)");
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) requestOpen(state);
-    if (ImGui::MenuItem("Save", "Ctrl+S")) requestSave(state);
-    if (ImGui::MenuItem("Save as...")) {
+    if (menuItem(state, "Open...", "Ctrl+O")) requestOpen(state);
+    if (menuItem(state, "Save", "Ctrl+S")) requestSave(state);
+    if (menuItem(state, "Save as...")) {
       state.scratch.pathBuffer = state.scenePath.empty() ? state.scene.name + ".json" : state.scenePath.string();
       state.scratch.saveAsPopupRequested = true;
     }
     ImGui::Separator();
-    if (ImGui::MenuItem("Screenshot", "F12")) requestScreenshot(state);
+    if (menuItem(state, "Screenshot", "F12")) requestScreenshot(state);
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(state);
+    if (menuItem(state, "Quit", "Ctrl+Q")) requestQuit(state);
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("View")) {
-    ImGui::MenuItem("Split view (two policies)", nullptr, &state.splitView);
-    ImGui::MenuItem("Ghost of the second policy", nullptr, &state.ghostOverlay);
-    ImGui::MenuItem("Row-vector convention in Matrices", nullptr, &state.rowVectorView);
+  if (beginMenu(state, "View")) {
+    menuToggle(state, "Split view (two policies)", &state.splitView);
+    menuToggle(state, "Ghost of the second policy", &state.ghostOverlay);
+    menuToggle(state, "Row-vector convention in Matrices", &state.rowVectorView);
+    if (beginMenu(state, "Text size")) {
+      for (int percent : textSizeChoices()) {
+        const std::string label = std::to_string(percent) + " %";
+        const char* keys = percent == 100 ? "Ctrl+0" : nullptr;
+        if (menuItem(state, label.c_str(), keys, state.textSizePercent == percent)) {
+          state.textSizePercent = percent;
+          state.status = "text size " + label;
+        }
+      }
+      ImGui::EndMenu();
+    }
+    tip("The panels' text (Ctrl+= larger, Ctrl+- smaller); the window remembers it in imgui.ini");
     ImGui::Separator();
     for (Lesson l : {Lesson::scene, Lesson::factorChain, Lesson::polar, Lesson::snuggle}) {
       const std::string label = "Lesson: " + std::string(lessonName(l));
-      if (ImGui::MenuItem(label.c_str(), nullptr, state.lesson == l)) {
+      if (menuItem(state, label.c_str(), nullptr, state.lesson == l)) {
         state.lesson = l;
         state.lessonTabRequested = true;
       }
     }
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Help")) {
-    ImGui::MenuItem("Keyboard shortcuts", "F1", &state.showHelp);
+  if (beginMenu(state, "Help")) {
+    if (menuItem(state, "Keyboard shortcuts", "F1", state.showHelp)) state.showHelp = !state.showHelp;
     ImGui::EndMenu();
   }
   const std::string title = state.scene.name + (state.scenePath.empty() ? "" : "  (" + state.scenePath.string() + ")") +
@@ -206,10 +252,10 @@ void nodeTree(AppState& state, const std::vector<std::vector<NodeIndex>>& childr
   acceptNodeDrop(h, i, action);
   if (ImGui::BeginPopupContextItem()) {
     state.selected = i;
-    if (ImGui::MenuItem("Add child")) action = {HierarchyAction::Kind::addChild, i, kNoParent};
-    if (ImGui::MenuItem("Rename...")) action = {HierarchyAction::Kind::rename, i, kNoParent};
-    if (ImGui::MenuItem("Delete (with children)")) action = {HierarchyAction::Kind::remove, i, kNoParent};
-    if (h[i].parent != kNoParent && ImGui::MenuItem("Make root")) action = {HierarchyAction::Kind::reparent, i, kNoParent};
+    if (menuItem(state, "Add child")) action = {HierarchyAction::Kind::addChild, i, kNoParent};
+    if (menuItem(state, "Rename...")) action = {HierarchyAction::Kind::rename, i, kNoParent};
+    if (menuItem(state, "Delete (with children)")) action = {HierarchyAction::Kind::remove, i, kNoParent};
+    if (h[i].parent != kNoParent && menuItem(state, "Make root")) action = {HierarchyAction::Kind::reparent, i, kNoParent};
     ImGui::EndPopup();
   }
   if (open) {
@@ -225,13 +271,16 @@ void showHierarchyPanel(AppState& state, PanelRect rect) {
   Hierarchy& h = state.scene.hierarchy;
   HierarchyAction action;
   if (ImGui::Button("Add child")) action = {HierarchyAction::Kind::addChild, state.selected, kNoParent};
+  remember(state, "Hierarchy buttons/Add child");
   tip("Add a child of the selected node (a root when nothing is selected)");
   ImGui::SameLine();
   ImGui::BeginDisabled(!hasSelection(state));
   if (ImGui::Button("Rename")) action = {HierarchyAction::Kind::rename, state.selected, kNoParent};
+  remember(state, "Hierarchy buttons/Rename");
   tip("Rename the selected node (names are unique)");
   ImGui::SameLine();
   if (ImGui::Button("Delete")) action = {HierarchyAction::Kind::remove, state.selected, kNoParent};
+  remember(state, "Hierarchy buttons/Delete");
   tip("Delete the selected node and its children");
   ImGui::EndDisabled();
   ImGui::Separator();
@@ -419,7 +468,7 @@ void showPolicyPanel(AppState& state, PanelRect rect) {
   ImGui::Checkbox("split view", &state.splitView);
   remember(state, "Policy/split view");
   tip("Left: the policy; right: the second policy, framed at the same scale");
-  ImGui::SameLine();
+  sameLineIfFits("ghost of second");
   ImGui::Checkbox("ghost of second", &state.ghostOverlay);
   remember(state, "Policy/ghost");
   tip("Draw the second policy's rectangles dashed over the first (where they differ)");
@@ -478,14 +527,15 @@ void showMatricesPanel(AppState& state) {
   const bool tr = state.rowVectorView;
   if (ImGui::RadioButton("column vectors  v' = M\xC2\xB7v", !tr)) state.rowVectorView = false;
   tip("skewlab's convention (GLM, OpenGL): World = Parent\xC2\xB7Local, M = T\xC2\xB7R\xC2\xB7S");
-  ImGui::SameLine();
-  if (ImGui::RadioButton("row vectors  v' = v\xC2\xB7M", tr)) state.rowVectorView = true;
+  const char* rowLabel = "row vectors  v' = v\xC2\xB7M";
+  sameLineIfFits(rowLabel);
+  if (ImGui::RadioButton(rowLabel, tr)) state.rowVectorView = true;
   remember(state, "Matrices/row vectors");
   tip("The source text's convention: World = Local\xC2\xB7Parent, M = S\xC2\xB7R\xC2\xB7T. Every matrix is the transpose.");
-  if (tr)
-    ImGui::TextColored(kHighlight, "Shown transposed (row-vector convention): translation in the last ROW.");
-  else
-    ImGui::TextColored(kMuted, "Column-vector convention: translation in the last column.");
+  ImGui::PushStyleColor(ImGuiCol_Text, tr ? kHighlight : kMuted);
+  ImGui::TextWrapped("%s", tr ? "Shown transposed (row-vector convention): translation in the last ROW."
+                              : "Column-vector convention: translation in the last column.");
+  ImGui::PopStyleColor();
 
   const Mat4<float> local = toMatrix(node.local);
   const Mat4<float>& world = state.world.world[static_cast<std::size_t>(state.selected)];
@@ -514,7 +564,9 @@ void showMatricesPanel(AppState& state) {
     factor3("Q", "= F\xC2\xB7R, orthogonal polar factor", d.Q, tr);
     factor3("S", "= U\xC2\xB7K\xC2\xB7U\xE1\xB5\x80, symmetric stretch", d.S, tr);
   }
-  if (ImGui::CollapsingHeader("memory order (indices 12-14)")) {
+  const bool memoryOrder = ImGui::CollapsingHeader("memory order (indices 12-14)");
+  remember(state, "Matrices/memory order");
+  if (memoryOrder) {
     ImGui::TextWrapped("Where the 16 floats of the world matrix sit in memory. Highlighted: the translation.");
     const auto grid = [&](const char* id, bool columnMajor, bool transposedMatrix) {
       if (!ImGui::BeginTable(id, 4, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) return;
@@ -558,6 +610,7 @@ void showFactorChainPanel(AppState& state) {
   tip("Play / pause the build-up (Space)");
   ImGui::SameLine();
   if (ImGui::Button("\xE2\x86\x90 step")) c.t = std::max(0.0f, std::ceil(c.t) - 1.0f);
+  remember(state, "Factor chain/previous step");
   tip("Previous keyframe (\xE2\x86\x90)");
   ImGui::SameLine();
   if (ImGui::Button("step \xE2\x86\x92")) c.t = std::min(static_cast<float>(kFactorChainSteps), std::floor(c.t) + 1.0f);
@@ -643,7 +696,7 @@ void showSnugglePanel(AppState& state) {
   bool temporal = state.snuggle.previousFrameReference;
   if (ImGui::RadioButton("reference I", !temporal)) temporal = false;
   tip("Shoemake's snuggle: choose the U closest to the identity");
-  ImGui::SameLine();
+  sameLineIfFits("previous frame's U");
   if (ImGui::RadioButton("previous frame's U", temporal)) temporal = true;
   remember(state, "Snuggle/previous frame");
   tip("Temporal variant: choose the U closest to last frame's, so it moves continuously");
@@ -767,6 +820,7 @@ bool pathPopup(const char* title, const char* action, std::string& buffer, AppSt
       accepted = !buffer.empty();
       ImGui::CloseCurrentPopup();
     }
+    remember(state, std::string(title) + "/" + action);
     ImGui::SameLine();
     if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
       state.scratch.pending = PanelScratch::Pending::none;
@@ -832,7 +886,10 @@ void showFilePopups(AppState& state) {
     ImGui::SameLine();
     if (ImGui::Button("Discard changes")) {
       ImGui::CloseCurrentPopup();
-      state.dirty = false;
+      // Quitting drops the changes now. An open or a preset drops them when the new scene
+      // replaces this one; if the open is cancelled or fails, the changes are still there and
+      // still unsaved (clearing the flag here lost them silently at the next quit).
+      if (sc.pending == PanelScratch::Pending::quit) state.dirty = false;
       continuePending(state);
     }
     remember(state, "Unsaved changes/discard");
@@ -855,6 +912,7 @@ void showFilePopups(AppState& state) {
     state.shownPopup = "Rename node";
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     const bool enter = ImGui::InputText("name", &sc.renameBuffer, ImGuiInputTextFlags_EnterReturnsTrue);
+    remember(state, "Rename node/name");
     if (ImGui::Button("Rename") || enter) {
       const std::string error = renameNode(state, state.selected, sc.renameBuffer);
       if (!error.empty()) state.status = error;
@@ -873,8 +931,31 @@ void showFilePopups(AppState& state) {
       state.errorPopup.clear();
       ImGui::CloseCurrentPopup();
     }
+    remember(state, "Error/OK");
     ImGui::EndPopup();
   }
+}
+
+std::span<const int> textSizeChoices() {
+  // Beyond 130 % the side panels would need more than half of a 16:9 window.
+  static const int choices[] = {100, 115, 130};
+  return choices;
+}
+
+void stepTextSize(AppState& state, int direction) {
+  const auto choices = textSizeChoices();
+  int next = 100;
+  if (direction > 0) {
+    next = choices.back();
+    for (int c : choices)
+      if (c > state.textSizePercent) { next = c; break; }
+  } else if (direction < 0) {
+    next = choices.front();
+    for (auto it = choices.rbegin(); it != choices.rend(); ++it)
+      if (*it < state.textSizePercent) { next = *it; break; }
+  }
+  state.textSizePercent = next;
+  state.status = "text size " + std::to_string(next) + " %";
 }
 
 std::span<const ShortcutRow> shortcutTable() {
@@ -886,6 +967,7 @@ std::span<const ShortcutRow> shortcutTable() {
       {"Ctrl+O", "open a scene file"},
       {"Ctrl+S", "save the scene"},
       {"Ctrl+Q", "quit (asks first about unsaved changes)"},
+      {"Ctrl+= / Ctrl+-", "larger / smaller panel text (Ctrl+0: 100 %)"},
       {"F12", "screenshot (PNG) of the window"},
       {"F1", "this help"},
       {"Ctrl+click", "type a value into a drag field"},
@@ -928,6 +1010,10 @@ void handleShortcuts(AppState& state) {
   if (ctrl && pressed(GLFW_KEY_O)) requestOpen(state);
   if (ctrl && pressed(GLFW_KEY_S)) requestSave(state);
   if (ctrl && pressed(GLFW_KEY_Q)) requestQuit(state);
+  // Ctrl+= is Ctrl++ on most layouts (with or without shift); the keypad's + and - work too.
+  if (ctrl && (pressed(GLFW_KEY_EQUAL) || pressed(GLFW_KEY_KP_ADD))) stepTextSize(state, +1);
+  if (ctrl && (pressed(GLFW_KEY_MINUS) || pressed(GLFW_KEY_KP_SUBTRACT))) stepTextSize(state, -1);
+  if (ctrl && (pressed(GLFW_KEY_0) || pressed(GLFW_KEY_KP_0))) stepTextSize(state, 0);
   if (ctrl) return;
   if (pressed(GLFW_KEY_SPACE)) {
     if (state.lesson != Lesson::factorChain) {

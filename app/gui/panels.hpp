@@ -41,6 +41,11 @@ void requestScreenshot(AppState& state);
 void requestQuit(AppState& state);
 void resetSelectedNode(AppState& state);
 
+/// The View > Text size choices (percent of 15 px at 720 lines), and a step through them (-1, +1)
+/// or back to 100 % (0), as Ctrl+- / Ctrl+= / Ctrl+0 do.
+std::span<const int> textSizeChoices();
+void stepTextSize(AppState& state, int direction);
+
 /// The shortcut table of the help overlay, as (keys, action) rows; also used by --help.
 struct ShortcutRow {
   const char* keys;

@@ -23,6 +23,7 @@ std::string writeStateDump(const AppState& state, const std::filesystem::path& p
                                                                   : nlohmann::ordered_json(nullptr);
   j["dirty"] = state.dirty;
   j["factorChainT"] = state.chain.t;
+  j["textSizePercent"] = state.textSizePercent;
   nlohmann::ordered_json world = nlohmann::ordered_json::object();
   for (NodeIndex i = 0; i < h.size() && static_cast<std::size_t>(i) < state.world.world.size(); ++i) {
     const Mat4<float>& m = state.world.world[static_cast<std::size_t>(i)];
@@ -35,6 +36,19 @@ std::string writeStateDump(const AppState& state, const std::filesystem::path& p
   j["popup"] = state.shownPopup;           // the modal open on the last frame, "" for none
   j["quitRequested"] = state.requests.quit;
   j["frames"] = state.frameIndex;          // frames drawn, the warm-up frame included
+  // How the view's text was fitted: sizes in framebuffer pixels, the lines as drawn.
+  nlohmann::ordered_json viewText = nlohmann::ordered_json::array();
+  const auto fitted = [](const render::FittedText& f) {
+    return nlohmann::ordered_json{{"px", f.sizePx},          {"lineHeight", f.lineHeightPx}, {"lines", f.lines},
+                                  {"compact", f.compact},     {"wrapped", f.wrapped},         {"dropped", f.dropped}};
+  };
+  for (const render::PanelTextReport& r : state.viewText) viewText.push_back({{"caption", fitted(r.caption)}, {"band", fitted(r.band)}});
+  j["viewText"] = viewText;
+  if (state.lessons.valid) {
+    // The Polar tab's ||Q_{i+1} - Q_i||, as core's polarDecompose returned them.
+    j["polarStepNorms"] = {{"plain", state.lessons.polarPlain.stepNorms}, {"scaled", state.lessons.polarScaled.stepNorms}};
+    j["polarStep"] = state.polar.step;
+  }
   if (state.lessons.valid) j["snuggleIndex"] = state.lessons.snuggled.snuggleIndex;  // the Snuggle tab's choice
   return writeFileAtomically(path, j.dump(2) + "\n").error;
 }

@@ -16,12 +16,15 @@
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <imgui.h>
+#include <imgui_internal.h>  // MarkIniSettingsDirty
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
+
+#include <sys/resource.h>
 
 namespace skewlab::gui {
 
@@ -47,6 +50,15 @@ render::RgbaImage readFramebuffer(const render::GlFunctions& gl, int width, int 
     std::copy_n(rows.data() + static_cast<std::size_t>(height - 1 - y) * stride, stride,
                 image.pixels.data() + static_cast<std::size_t>(y) * stride);
   return image;
+}
+
+/// CPU time of the whole process (every thread: llvmpipe rasterises on its own threads), seconds.
+/// Unlike wall time it hardly moves when other processes compete for the cores.
+double processCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
 double percentile(std::vector<double> v, double p) {
@@ -99,19 +111,24 @@ HostResult runWindowed(AppState& state, const AppOptions& options) {
       return {1, !renderer.renderer ? renderer.error : layer.error};
     }
     const render::GlFunctions& gl = renderer.renderer->gl();
-    // Window settings live in the user's config directory, never the working directory.
-    static std::string iniPath;
-    iniPath = imguiIniPath();
-    ImGui::GetIO().IniFilename = iniPath.empty() ? nullptr : iniPath.c_str();
+    // Window settings and the text size live in the user's config directory, never the working
+    // directory; the app reads and writes the file itself (io.IniFilename stays unset), atomically.
+    const std::string iniPath = imguiIniPath();
+    registerAppSettings(state);
+    if (!iniPath.empty()) loadImGuiSettings(iniPath);
+    if (options.textSizePercent > 0) state.textSizePercent = options.textSizePercent;  // the command line wins
     ImGui_ImplGlfw_InitForOpenGL(window, true);
 
-    int fbW = 0, fbH = 0, styleHeight = 0;
+    int fbW = 0, fbH = 0, styleHeight = 0, stylePercent = 0;
     glfwGetFramebufferSize(window, &fbW, &fbH);
     // Warm-up: build the font atlas before the GLFW backend's first frame (it checks the atlas).
     layer.layer->beginFrame(std::max(fbW, 1), std::max(fbH, 1));
     ImGui::EndFrame();
 
+    ScriptedPointer scriptedPointer;
+    std::string scriptError;
     std::vector<double> frameMs;
+    double cpuAtWarmupEnd = 0.0;
     auto last = std::chrono::steady_clock::now();
     const int benchmarkWarmup = 10;
     for (int frame = 0; !state.requests.quit; ++frame) {
@@ -129,12 +146,16 @@ HostResult runWindowed(AppState& state, const AppOptions& options) {
         glfwWaitEvents();
         continue;
       }
-      if (fbH != styleHeight) {
-        applyAppStyle(static_cast<float>(fbH) / 720.0f);
+      layer.layer->setUiScale(static_cast<float>(state.textSizePercent) / 100.0f);
+      if (fbH != styleHeight || state.textSizePercent != stylePercent) {
+        applyAppStyle(static_cast<float>(fbH) / 720.0f * static_cast<float>(state.textSizePercent) / 100.0f);
+        if (stylePercent != 0 && state.textSizePercent != stylePercent) ImGui::MarkIniSettingsDirty();  // remember it
         styleHeight = fbH;
+        stylePercent = state.textSizePercent;
       }
       const auto now = std::chrono::steady_clock::now();
       const float dt = std::min(0.1f, std::chrono::duration<float>(now - last).count());
+      if (benchmark && frame == benchmarkWarmup) cpuAtWarmupEnd = processCpuSeconds();
       if (benchmark && frame > benchmarkWarmup)
         frameMs.push_back(std::chrono::duration<double, std::milli>(now - last).count());
       last = now;
@@ -146,35 +167,56 @@ HostResult runWindowed(AppState& state, const AppOptions& options) {
       if (winW > 0 && winH > 0 && io.MousePos.x > -1e30f)
         io.MousePos = ImVec2(io.MousePos.x * static_cast<float>(fbW) / static_cast<float>(winW),
                              io.MousePos.y * static_cast<float>(fbH) / static_cast<float>(winH));
+      // A script (--script with --window-frames) drives the real window: its pointer replaces
+      // the one the backend just read, its keys go in as the key callback's would.
+      ScriptFrameActions scripted;
+      if (options.script) {
+        scriptedPointer.restore();
+        scripted = applyScriptFrame(*options.script, frame, state.widgetCentres, scriptError);
+        scriptedPointer.capture();
+        if (scripted.closeWindow) requestQuit(state);  // the close button's request, the same question
+      }
       gl.BindFramebuffer(render::gl::FRAMEBUFFER, 0);
       gl.Viewport(0, 0, fbW, fbH);
-      const glm::vec4 bg = render::palette::kBackground;
+      const glm::vec4 bg = render::palette::kPanelBackground;  // behind the panels (they draw none)
       gl.ClearColor(bg.r, bg.g, bg.b, 1.0f);
       gl.Clear(render::gl::COLOR_BUFFER_BIT);
       const render::OverlayFonts& fonts = layer.layer->beginFrame(fbW, fbH);
       drawAppFrame(state, *renderer.renderer, fonts, fbW, fbH, benchmark ? 1.0f / 60.0f : dt);
       layer.layer->endFrame();
 
+      for (const std::filesystem::path& shot : scripted.screenshots)
+        if (const headless::PngWriteResult written = headless::writePng(shot, readFramebuffer(gl, fbW, fbH)); !written)
+          scriptError = written.error;
       const bool smokeDone = options.exitAfterFrames > 0 && frame + 1 >= options.exitAfterFrames;
       if (state.requests.screenshot || (smokeDone && !options.screenshotAfterFrames.empty())) {
         const std::filesystem::path path = state.requests.screenshot ? nextScreenshotPath(state.screenshotDirectory)
                                                                      : options.screenshotAfterFrames;
         state.requests.screenshot = false;
         const headless::PngWriteResult written = headless::writePng(path, readFramebuffer(gl, fbW, fbH));
-        state.status = written ? "screenshot: " + std::filesystem::absolute(path).string() : written.error;
+        state.status = written ? "screenshot: " + std::filesystem::absolute(path).lexically_normal().string() : written.error;
         if (!written && smokeDone) result = {1, written.error};
       }
       glfwSwapBuffers(window);
+      if (ImGui::GetIO().WantSaveIniSettings && !iniPath.empty()) {
+        if (std::string e = saveImGuiSettings(iniPath); !e.empty()) state.status = e;
+      }
       if (smokeDone) break;
       if (benchmark && static_cast<int>(frameMs.size()) >= options.benchmarkFrames) break;
     }
     if (benchmark) {
       const double median = percentile(frameMs, 0.5), p99 = percentile(frameMs, 0.99);
-      std::printf("frames %zu  size %dx%d  median %.2f ms (%.0f fps)  p99 %.2f ms\n", frameMs.size(), fbW, fbH, median,
-                  median > 0 ? 1000.0 / median : 0.0, p99);
+      const double cpuMs = 1000.0 * (processCpuSeconds() - cpuAtWarmupEnd) / static_cast<double>(std::max<std::size_t>(frameMs.size(), 1));
+      std::printf("frames %zu  size %dx%d  median %.2f ms (%.0f fps)  p99 %.2f ms  cpu %.2f ms/frame (all threads)\n",
+                  frameMs.size(), fbW, fbH, median, median > 0 ? 1000.0 / median : 0.0, p99, cpuMs);
     }
+    if (result.error.empty() && !scriptError.empty()) result = {1, scriptError};
     if (result.error.empty() && !options.dumpState.empty())
       if (std::string e = writeStateDump(state, options.dumpState); !e.empty()) result = {1, e};
+    // Dear ImGui saves a few seconds after a change; the last change before quitting is saved here.
+    if (!iniPath.empty()) {
+      if (std::string e = saveImGuiSettings(iniPath); !e.empty()) std::fprintf(stderr, "skewlab: %s\n", e.c_str());
+    }
     ImGui_ImplGlfw_Shutdown();
     layer.layer.reset();
     renderer.renderer.reset();

@@ -56,6 +56,7 @@ add_library(skewlab_render STATIC
   offscreen_target.cpp
   renderer.cpp
   stroke_geometry.cpp
+  text_layout.cpp
   ${SKEWLAB_EMBEDDED_SHADERS})
 target_include_directories(skewlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(skewlab_render SYSTEM PRIVATE ${SKEWLAB_IMGUI_BACKENDS_INCLUDE})

@@ -39,6 +39,20 @@ std::string matrixLine(const std::string& name, std::size_t nameWidth, const glm
   return line;
 }
 
+/// The line for a narrow panel: the name, the x/y angle and det (the basis columns are in the
+/// app's Matrices tab).
+std::string compactMatrixLine(const std::string& name, std::size_t nameWidth, const BasisDiagnostics<float>& d) {
+  std::string line = name + std::string(nameWidth - name.size(), ' ');
+  char buf[64];
+  if (std::isfinite(d.angleXYDeg))
+    std::snprintf(buf, sizeof buf, "  \xE2\x88\xA0xy=%5.1f\xC2\xB0", static_cast<double>(d.angleXYDeg));
+  else
+    std::snprintf(buf, sizeof buf, "  \xE2\x88\xA0xy=undefined");
+  line += buf;
+  std::snprintf(buf, sizeof buf, "  det=%s", formatNumber(d.det).c_str());
+  return line + buf;
+}
+
 }  // namespace
 
 FrameDesc describeScene(const Hierarchy& h, const WorldMatrices<float>& world, const SceneDescription& description) {
@@ -64,7 +78,10 @@ FrameDesc describeScene(const Hierarchy& h, const WorldMatrices<float>& world, c
     const glm::mat4& w = world.world[i];
     const BasisDiagnostics<float> d = diagnoseBasis(w);
     frame.nodes.push_back({node.name, w, node.shape, static_cast<int>(i), d.angleXYDeg, false});
-    if (description.matricesPanel) frame.panelLines.push_back(matrixLine(node.name, nameWidth, w, d, planar));
+    if (description.matricesPanel) {
+      frame.panelLines.push_back(matrixLine(node.name, nameWidth, w, d, planar));
+      frame.compactPanelLines.push_back(compactMatrixLine(node.name, nameWidth, d));
+    }
   }
 
   const std::string dot = "  \xC2\xB7  ";

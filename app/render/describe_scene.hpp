@@ -24,7 +24,8 @@ struct SceneDescription {
   CameraDesc camera;
 };
 
-/// A panel for `h` evaluated to `world` (world.world.size() must equal h.size()).
+/// A panel for `h` evaluated to `world` (world.world.size() must equal h.size()). With
+/// matricesPanel, panelLines[i] and compactPanelLines[i] are node i's.
 FrameDesc describeScene(const Hierarchy& h, const WorldMatrices<float>& world, const SceneDescription& description);
 
 }  // namespace skewlab::render

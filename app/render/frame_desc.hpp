@@ -48,10 +48,14 @@ struct CameraDesc {
 };
 
 /// One panel: the nodes, a caption line, optional monospace lines (matrices, formulas), a camera.
+/// Text too wide for the panel is fitted by render/text_layout.hpp's rules: smaller down to a
+/// minimum size, then the compact lines, then wrapped; lines the height cannot hold are left out.
 struct FrameDesc {
   std::vector<DrawNode> nodes;
   std::string caption;
   std::vector<std::string> panelLines;
+  std::vector<std::string> compactPanelLines;  // empty, or a shorter form of each panel line
+  int emphasisedPanelLine = -1;                // the line left out last (e.g. the selected node's)
   CameraDesc camera;
 };
 

@@ -112,6 +112,7 @@ struct GlFunctions {
   X(void, DeleteBuffers, (gl::GLsizei n, const gl::GLuint* buffers))                                             \
   X(void, BindBuffer, (gl::GLenum target, gl::GLuint buffer))                                                    \
   X(void, BufferData, (gl::GLenum target, gl::GLsizeiptr size, const void* data, gl::GLenum usage))              \
+  X(void, BufferSubData, (gl::GLenum target, gl::GLintptr offset, gl::GLsizeiptr size, const void* data))        \
   X(void, GenVertexArrays, (gl::GLsizei n, gl::GLuint * arrays))                                                 \
   X(void, DeleteVertexArrays, (gl::GLsizei n, const gl::GLuint* arrays))                                         \
   X(void, BindVertexArray, (gl::GLuint array))                                                                   \

@@ -7,6 +7,7 @@
 #include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -75,7 +76,10 @@ void ImGuiLayer::rebuildFonts(int framebufferHeight) {
   fonts_.caption = loadTtf(options_.boldFontPath, options_.sizes.captionPx);
   fonts_.mono = loadTtf(options_.monoFontPath, options_.sizes.monoPx);
   fonts_.small = loadTtf(options_.sansFontPath, options_.sizes.smallPx);
+  // At the default text size the panels share the grid numbers' font (one atlas entry fewer).
+  fonts_.ui = uiScale_ == 1.0f ? fonts_.small : loadTtf(options_.sansFontPath, options_.sizes.smallPx * uiScale_);
   fonts_.sizeScale = scale;
+  fonts_.uiScale = uiScale_;
   io.Fonts->Build();
   ImGui_ImplOpenGL3_CreateFontsTexture();
   fontHeight_ = framebufferHeight;
@@ -83,7 +87,7 @@ void ImGuiLayer::rebuildFonts(int framebufferHeight) {
 
 const OverlayFonts& ImGuiLayer::beginFrame(int framebufferWidth, int framebufferHeight) {
   ImGui::SetCurrentContext(context_);
-  if (framebufferHeight != fontHeight_) rebuildFonts(framebufferHeight);
+  if (framebufferHeight != fontHeight_ || fonts_.uiScale != uiScale_) rebuildFonts(framebufferHeight);
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(framebufferWidth), static_cast<float>(framebufferHeight));
   io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
@@ -92,6 +96,8 @@ const OverlayFonts& ImGuiLayer::beginFrame(int framebufferWidth, int framebuffer
   ImGui::NewFrame();
   return fonts_;
 }
+
+void ImGuiLayer::setUiScale(float scale) { uiScale_ = std::clamp(scale, 0.5f, 2.0f); }
 
 void ImGuiLayer::endFrame() {
   ImGui::SetCurrentContext(context_);

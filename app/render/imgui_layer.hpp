@@ -30,7 +30,9 @@ struct OverlayFonts {
   ImFont* caption = nullptr;
   ImFont* mono = nullptr;
   ImFont* small = nullptr;
+  ImFont* ui = nullptr;    // the app's panels: the sans at smallPx x uiScale (the `small` font at 1)
   float sizeScale = 1.0f;  // framebuffer height / 720 the atlas was built for
+  float uiScale = 1.0f;    // the panels' text size, relative to smallPx
 };
 
 struct ImGuiLayerOptions {
@@ -62,6 +64,10 @@ class ImGuiLayer {
   /// Renders the frame's draw lists into the currently bound framebuffer.
   void endFrame();
 
+  /// The panels' text size relative to FontSizes::smallPx (1: 15 px at 720 lines), clamped to
+  /// [0.5, 2]. A change rebuilds the atlas on the next beginFrame.
+  void setUiScale(float scale);
+
   /// True when the DejaVu TTFs were found (false: ImGui's built-in font, scaled).
   bool usingTrueTypeFonts() const { return trueTypeFonts_; }
 
@@ -74,6 +80,7 @@ class ImGuiLayer {
   bool backendReady_ = false;
   bool trueTypeFonts_ = true;
   int fontHeight_ = 0;
+  float uiScale_ = 1.0f;
   OverlayFonts fonts_;
 };
 

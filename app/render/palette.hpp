@@ -43,5 +43,8 @@ inline constexpr glm::vec4 kTextMuted = rgb(0x6A6A6A);
 inline constexpr glm::vec4 kCaptionBand = rgb(0xF2F2F2);
 inline constexpr glm::vec4 kDivider = rgb(0xA0A0A0);
 inline constexpr float kFillAlpha = 0.20f;
+/// The app's panel colour (ImGui's window background). The app's fixed panels draw no background
+/// quad of their own: the host clears the framebuffer to this colour instead (the same pixels).
+inline constexpr glm::vec4 kPanelBackground = rgb(0xF6F6F6);
 
 }  // namespace skewlab::render::palette

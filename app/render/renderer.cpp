@@ -22,6 +22,12 @@ namespace skewlab::render {
 namespace {
 
 constexpr float kReferenceHeight = 720.0f;
+// Text never gets smaller than this at a 720-line frame (scaled with the frame height): the
+// caption's 28 px may shrink to 20, the bottom band's 18 px to 15 (the panels' own text size);
+// then the band takes its compact lines, and what still does not fit wraps.
+constexpr float kMinCaptionPx = 20.0f;
+constexpr float kMinBandTextPx = 15.0f;
+constexpr float kMaxBandFraction = 0.4f;  // of the panel height, for the bottom band
 
 // ---- GL helpers --------------------------------------------------------------------------------
 
@@ -89,6 +95,12 @@ ImU32 toImColor(const glm::vec4& c) {
 
 ImVec2 textSize(ImFont* font, float size, const std::string& text) {
   return font->CalcTextSizeA(size, FLT_MAX, 0.0f, text.c_str());
+}
+
+TextWidthFn textWidth(ImFont* font) {
+  return [font](std::string_view text, float size) {
+    return font->CalcTextSizeA(size, FLT_MAX, 0.0f, text.data(), text.data() + text.size()).x;
+  };
 }
 
 struct PixelRect {
@@ -219,6 +231,7 @@ Renderer::~Renderer() {
 
 bool Renderer::beginView(Viewport view, FramebufferSize framebuffer, int samples) {
   view_.reset();
+  textReports_.clear();
   if (view.width <= 0 || view.height <= 0) return false;
   if (!viewTarget_ || viewTarget_->width() != view.width || viewTarget_->height() != view.height ||
       viewTarget_->samples() != std::clamp(samples, 1, std::max(1, queryFramebufferLimits(gl_).maxSamples))) {
@@ -263,12 +276,16 @@ void Renderer::upload(Viewport panel, FramebufferSize framebuffer) {
 
   const auto& fill = geometry_.fillVertices();
   const auto& lines = geometry_.lineVertices();
-  gl.BindBuffer(gl::ARRAY_BUFFER, fillVbo_);
-  gl.BufferData(gl::ARRAY_BUFFER, static_cast<gl::GLsizeiptr>(fill.size() * sizeof(FillVertex)), fill.data(),
-                gl::STREAM_DRAW);
-  gl.BindBuffer(gl::ARRAY_BUFFER, linesVbo_);
-  gl.BufferData(gl::ARRAY_BUFFER, static_cast<gl::GLsizeiptr>(lines.size() * sizeof(LineVertex)), lines.data(),
-                gl::STREAM_DRAW);
+  // Fresh storage, then the data ("orphaning"): the panel drawn before this one may still be
+  // reading the old storage, and re-specifying a buffer of the same size in place makes llvmpipe
+  // finish that panel first (split views and the polar lesson draw two panels a frame).
+  const auto fillBuffer = [&](unsigned vbo, std::size_t bytes, const void* data) {
+    gl.BindBuffer(gl::ARRAY_BUFFER, vbo);
+    gl.BufferData(gl::ARRAY_BUFFER, static_cast<gl::GLsizeiptr>(bytes), nullptr, gl::STREAM_DRAW);
+    gl.BufferSubData(gl::ARRAY_BUFFER, 0, static_cast<gl::GLsizeiptr>(bytes), data);
+  };
+  fillBuffer(fillVbo_, fill.size() * sizeof(FillVertex), fill.data());
+  fillBuffer(linesVbo_, lines.size() * sizeof(LineVertex), lines.data());
   const float w = static_cast<float>(panel.width), h = static_cast<float>(panel.height);
   gl.UseProgram(fillProgram_);
   gl.Uniform2f(fillPanelSize_, w, h);
@@ -297,19 +314,48 @@ void Renderer::drawFrame(const FrameDesc& frame, Viewport panel, FramebufferSize
   const float panelW = static_cast<float>(panel.width), panelH = static_cast<float>(panel.height);
   const glm::vec2 panelOrigin(static_cast<float>(panel.x), static_cast<float>(panel.y));
 
-  // ---- Layout: caption band on top, matrices band at the bottom, the plot in between.
-  const float captionSize = withText ? fonts->caption->FontSize : 28.0f * m.s;
-  const float captionBandH = std::round(captionSize + 2.0f * m.pad());
-  float monoSize = withText ? fonts->mono->FontSize : 18.0f * m.s;
-  if (withText && !frame.panelLines.empty()) {
-    float widest = 0.0f;
-    for (const std::string& line : frame.panelLines) widest = std::max(widest, textSize(fonts->mono, monoSize, line).x);
-    const float room = panelW - 4.0f * m.pad();
-    if (widest > room) monoSize *= room / widest;  // shrink to fit rather than clip
+  // ---- Layout: caption band on top, matrices band at the bottom, the plot in between. Text
+  // too wide for the panel is fitted by text_layout's rules, never below the minimum sizes.
+  PanelTextReport fitted;
+  FittedText& caption = fitted.caption;
+  FittedText& band = fitted.band;
+  const float captionPreferred = withText ? fonts->caption->FontSize : 28.0f * m.s;
+  if (withText) {
+    const std::string captionLine[1] = {frame.caption};
+    TextFitRequest c;
+    c.lines = captionLine;
+    c.widthPx = panelW - 2.0f * 1.4f * m.pad();
+    c.preferredPx = captionPreferred;
+    c.minimumPx = std::min(captionPreferred, kMinCaptionPx * m.s);
+    c.lineSpacing = 1.15f;
+    c.maxHeightPx = 3.0f * std::round(captionPreferred * c.lineSpacing);
+    caption = fitText(c, textWidth(fonts->caption));
+    if (!frame.panelLines.empty()) {
+      TextFitRequest b;
+      b.lines = frame.panelLines;
+      b.compactLines = frame.compactPanelLines;
+      b.emphasised = frame.emphasisedPanelLine;
+      b.widthPx = panelW - 4.0f * m.pad();
+      b.maxHeightPx = std::max(0.0f, kMaxBandFraction * panelH - 2.0f * m.pad());
+      b.preferredPx = fonts->mono->FontSize;
+      b.minimumPx = std::min(b.preferredPx, kMinBandTextPx * m.s);
+      band = fitText(b, textWidth(fonts->mono));
+    }
+  } else {
+    caption.sizePx = captionPreferred;
+    caption.lines = {frame.caption};
+    band.sizePx = 18.0f * m.s;
+    band.lineHeightPx = std::round(band.sizePx * 1.2f);
+    band.lines = frame.panelLines;
   }
-  const float monoLineH = std::round(monoSize * 1.2f);
+  // One caption line: the band is exactly as before wrapping existed (its height never depends
+  // on a shrunk size, so side-by-side plots stay aligned).
+  const float captionBandH = std::round(captionPreferred +
+                                        caption.lineHeightPx * static_cast<float>(std::max<std::size_t>(caption.lines.size(), 1) - 1) +
+                                        2.0f * m.pad());
+  const float monoLineH = band.lineHeightPx;
   const float linesBandH =
-      frame.panelLines.empty() ? 0.0f : std::round(monoLineH * static_cast<float>(frame.panelLines.size()) + 2.0f * m.pad());
+      band.lines.empty() ? 0.0f : std::round(monoLineH * static_cast<float>(band.lines.size()) + 2.0f * m.pad());
   const Viewport plot{0, static_cast<int>(captionBandH), panel.width,
                       std::max(1, panel.height - static_cast<int>(captionBandH) - static_cast<int>(linesBandH))};
   const PixelRect plotRect{{0.0f, captionBandH}, {panelW, captionBandH + static_cast<float>(plot.height)}};
@@ -610,25 +656,27 @@ void Renderer::drawFrame(const FrameDesc& frame, Viewport panel, FramebufferSize
     }
   }
 
-  // Caption, fitted to the panel width.
+  // Caption, centred in its band as a block of lines.
   {
-    float size = fonts->caption->FontSize;
-    const float room = panelW - 2.0f * 1.4f * m.pad();
-    const ImVec2 ts = textSize(fonts->caption, size, frame.caption);
-    if (ts.x > room) size *= room / ts.x;
-    const ImVec2 fitted = textSize(fonts->caption, size, frame.caption);
-    dl->AddText(fonts->caption, size, at({1.4f * m.pad(), 0.5f * (captionBandH - fitted.y)}), toImColor(palette::kText),
-                frame.caption.c_str());
+    const float size = caption.sizePx;
+    const float blockH = textSize(fonts->caption, size, "Ag").y +
+                         caption.lineHeightPx * static_cast<float>(std::max<std::size_t>(caption.lines.size(), 1) - 1);
+    const float y0 = 0.5f * (captionBandH - blockH);
+    for (std::size_t k = 0; k < caption.lines.size(); ++k)
+      dl->AddText(fonts->caption, size, at({1.4f * m.pad(), y0 + caption.lineHeightPx * static_cast<float>(k)}),
+                  toImColor(palette::kText), caption.lines[k].c_str());
   }
   // Matrices / formulas band.
-  for (std::size_t k = 0; k < frame.panelLines.size(); ++k) {
+  for (std::size_t k = 0; k < band.lines.size(); ++k) {
     const float y = panelH - linesBandH + m.pad() + monoLineH * static_cast<float>(k);
-    dl->AddText(fonts->mono, monoSize, at({2.0f * m.pad(), y}), toImColor(palette::kText), frame.panelLines[k].c_str());
+    dl->AddText(fonts->mono, band.sizePx, at({2.0f * m.pad(), y}), toImColor(palette::kText), band.lines[k].c_str());
   }
   dl->PopClipRect();
+  textReports_.push_back(std::move(fitted));
 }
 
 void Renderer::drawPanels(std::span<const FrameDesc> panels, FramebufferSize framebuffer, const TextOverlay& text) {
+  textReports_.clear();
   if (panels.empty() || framebuffer.width <= 0 || framebuffer.height <= 0) return;
   const int count = static_cast<int>(panels.size());
   // Shared framing per camera kind, so compared panels use one scale.

@@ -13,11 +13,13 @@
 #include "render/imgui_layer.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/stroke_geometry.hpp"
+#include "render/text_layout.hpp"
 
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 struct ImDrawList;
 
@@ -64,6 +66,10 @@ class Renderer {
   bool beginView(Viewport view, FramebufferSize framebuffer, int samples = 4);
   void endView();
 
+  /// How each panel's text was fitted (sizes, lines as drawn), in drawing order, since the last
+  /// beginView or drawPanels.
+  const std::vector<PanelTextReport>& textReports() const { return textReports_; }
+
   /// The GL table this renderer loaded; the headless target reuses it.
   const GlFunctions& gl() const { return gl_; }
 
@@ -84,6 +90,7 @@ class Renderer {
   int fillPanelSize_ = -1, linesPanelSize_ = -1;
   unsigned fillVao_ = 0, fillVbo_ = 0, linesVao_ = 0, linesVbo_ = 0;
   StrokeGeometry geometry_;
+  std::vector<PanelTextReport> textReports_;
 };
 
 }  // namespace skewlab::render

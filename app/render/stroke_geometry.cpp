@@ -49,7 +49,8 @@ void StrokeGeometry::polyline(std::span<const glm::vec2> input, bool closed, flo
   const float half = 0.5f * widthPx;
 
   // Offset (miter vector scaled to the half width) at every vertex.
-  std::vector<glm::vec2> offsets(n);
+  std::vector<glm::vec2>& offsets = offsets_;
+  offsets.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const bool hasPrev = closed || i > 0;
     const bool hasNext = closed || i + 1 < n;

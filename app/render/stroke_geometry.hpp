@@ -64,6 +64,7 @@ class StrokeGeometry {
   std::vector<LineVertex> lines_;
   std::vector<DrawRun> runs_;
   std::vector<glm::vec2> scratch_;
+  std::vector<glm::vec2> offsets_;  // polyline(): per-vertex miter offsets, kept to avoid reallocating
 };
 
 }  // namespace skewlab::render

@@ -21,3 +21,10 @@ add_custom_target(bless-goldens
   DEPENDS skewlab_render_tests
   COMMENT "Re-blessing the goldens in screenshots/"
   VERBATIM)
+
+# The rules that keep the view's text readable (render/text_layout): no GL, no ImGui.
+add_executable(skewlab_text_layout_test text_layout_test.cpp ${PROJECT_SOURCE_DIR}/app/render/text_layout.cpp)
+target_include_directories(skewlab_text_layout_test PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(skewlab_text_layout_test PRIVATE doctest::doctest)
+skewlab_warnings(skewlab_text_layout_test)
+doctest_discover_tests(skewlab_text_layout_test TEST_PREFIX "text_layout: " PROPERTIES LABELS render)
