@@ -18,6 +18,16 @@ std::string formatNumber(float v) {
   return buf;
 }
 
+// "  ∠xy= 126.0°  det= 2.00", the tail both matrices-line forms share.
+std::string angleAndDet(const BasisDiagnostics<float>& d) {
+  char buf[64];
+  if (std::isfinite(d.angleXYDeg))
+    std::snprintf(buf, sizeof buf, "  \xE2\x88\xA0xy=%5.1f\xC2\xB0", static_cast<double>(d.angleXYDeg));
+  else
+    std::snprintf(buf, sizeof buf, "  \xE2\x88\xA0xy=undefined");
+  return std::string(buf) + "  det=" + formatNumber(d.det);
+}
+
 std::string matrixLine(const std::string& name, std::size_t nameWidth, const glm::mat4& m,
                        const BasisDiagnostics<float>& d, bool planar) {
   std::string line = name + std::string(nameWidth - name.size(), ' ');
@@ -28,29 +38,14 @@ std::string matrixLine(const std::string& name, std::size_t nameWidth, const glm
   };
   line += column("x", 0) + column("y", 1);
   if (!planar) line += column("z", 2);
-  char buf[64];
-  if (std::isfinite(d.angleXYDeg))
-    std::snprintf(buf, sizeof buf, "  \xE2\x88\xA0xy=%5.1f\xC2\xB0", static_cast<double>(d.angleXYDeg));
-  else
-    std::snprintf(buf, sizeof buf, "  \xE2\x88\xA0xy=undefined");
-  line += buf;
-  std::snprintf(buf, sizeof buf, "  det=%s", formatNumber(d.det).c_str());
-  line += buf;
-  return line;
+  return line + angleAndDet(d);
 }
 
 /// The line for a narrow panel: the name, the x/y angle and det (the basis columns are in the
 /// app's Matrices tab).
 std::string compactMatrixLine(const std::string& name, std::size_t nameWidth, const BasisDiagnostics<float>& d) {
   std::string line = name + std::string(nameWidth - name.size(), ' ');
-  char buf[64];
-  if (std::isfinite(d.angleXYDeg))
-    std::snprintf(buf, sizeof buf, "  \xE2\x88\xA0xy=%5.1f\xC2\xB0", static_cast<double>(d.angleXYDeg));
-  else
-    std::snprintf(buf, sizeof buf, "  \xE2\x88\xA0xy=undefined");
-  line += buf;
-  std::snprintf(buf, sizeof buf, "  det=%s", formatNumber(d.det).c_str());
-  return line + buf;
+  return line + angleAndDet(d);
 }
 
 }  // namespace
