@@ -73,7 +73,9 @@ template <class Scalar> Vec3<Scalar> eulerXYZFromQuat(const Quat<Scalar>& q) {
   const Mat3<Scalar> r = glm::mat3_cast(glm::normalize(q));
   // R = Rz Ry Rx has r[0][2] = -sin(y) (column 0, row 2).
   const Scalar sy = glm::clamp(-r[0][2], Scalar(-1), Scalar(1));
-  const Scalar y = std::asin(sy);
+  // atan2 of sin y against cos y = |column 0's first two rows|, not asin(sin y): asin amplifies the
+  // rounding of sin y by 1 / cos y near gimbal lock (91 degrees came back as 89.0003 in float).
+  const Scalar y = std::atan2(sy, std::hypot(r[0][0], r[0][1]));
   if (std::abs(sy) < Scalar(1) - Scalar(16) * std::numeric_limits<Scalar>::epsilon()) {
     const Scalar x = std::atan2(r[1][2], r[2][2]);
     const Scalar z = std::atan2(r[0][1], r[0][0]);

@@ -130,6 +130,22 @@ TEST_CASE("a quaternion with a huge component normalises, saves and loads again"
   CHECK(back.scene->hierarchy[0].local.rotation.w == 1.0f);
 }
 
+// Found by skewlab_fuzz_scene_json: near gimbal lock the saved pitch came from asin(sin y), which
+// amplifies float rounding by 1 / cos y: 91 degrees was saved as 89.0003 and reloaded 1.9e-6 off.
+TEST_CASE("Euler angles near gimbal lock survive save and load") {
+  const std::string text = R"({"format": "skewlab-scene", "version": 1, "name": "c", "nodes": [
+    {"name": "A", "parent": null, "rotation": {"euler_deg": [0, 91, 18]}}]})";
+  const SceneLoadResult r = parseScene(text, "gimbal.json");
+  REQUIRE_MESSAGE(r, r.error);
+  const SceneLoadResult back = parseScene(serializeScene(*r.scene), "mem");
+  REQUIRE_MESSAGE(back, back.error);
+  const Quat<float> a = r.scene->hierarchy[0].local.rotation, b = back.scene->hierarchy[0].local.rotation;
+  // Same rotation up to the sign of q; 1e-6 = ~8 float eps: the save rounds each angle to 1e-4 degree
+  // (8.7e-7 rad at most, half of that per quaternion component), plus the float rounding of the trip.
+  const float sign = glm::dot(a, b) < 0.0f ? -1.0f : 1.0f;
+  for (int k = 0; k < 4; ++k) CHECK(std::abs(a[k] - sign * b[k]) <= 1e-6f);
+}
+
 TEST_CASE("each kind of malformed scene gives one clear error with its position") {
   struct Case {
     std::string what;
