@@ -1,6 +1,6 @@
 #pragma once
 // Small numerical helpers shared by the core/decompose units: finiteness tests, overflow-safe
-// Frobenius norms, exact power-of-two rescaling and a guarded 3x3 inverse.
+// Frobenius norms, exact power-of-two rescaling, cofactors and a pivoted 3x3 inverse.
 // It does NOT try to be a general linear-algebra library; everything here is 3x3 and inline.
 #include "../conventions.hpp"
 
@@ -110,29 +110,6 @@ template <class Scalar> Scalar frobeniusNorm(const Mat3<Scalar>& m) {
 /// range where products of three entries neither under- nor overflow.
 template <class Scalar> Mat3<Scalar> cofactorMatrix(const Mat3<Scalar>& m) {
   return Mat3<Scalar>(glm::cross(m[1], m[2]), glm::cross(m[2], m[0]), glm::cross(m[0], m[1]));
-}
-
-/// Inverse of m through the adjugate, computed on the power-of-two-normalised matrix so that the
-/// determinant neither under- nor overflows for any finite well-conditioned m. When the largest
-/// entry is in inUnscaledRange the normalisation is skipped (the determinant and cofactors cannot
-/// under/overflow there except for nearly singular m, which fails the same tests either way; both
-/// paths give the same values up to the same last-bit subnormal caveat as frobeniusNorm).
-/// Returns false (and leaves `inverse` unspecified) if the determinant is 0 or the result is not finite.
-template <class Scalar> bool tryInverse(const Mat3<Scalar>& m, Mat3<Scalar>& inverse) {
-  const Scalar big = maxAbs(m);
-  if (!(big > Scalar(0)) || !std::isfinite(big)) return false;
-  if (inUnscaledRange(big)) {
-    const Scalar det = glm::determinant(m);
-    if (!(det != Scalar(0)) || !std::isfinite(det)) return false;
-    inverse = glm::inverse(m);
-    return allFinite(inverse);
-  }
-  const int e = binaryExponent(big);
-  const Mat3<Scalar> normalised = scaledByPow2(m, -e);
-  const Scalar det = glm::determinant(normalised);
-  if (!(det != Scalar(0)) || !std::isfinite(det)) return false;
-  inverse = scaledByPow2(glm::inverse(normalised), -e);  // (2^e N)^-1 = 2^-e N^-1
-  return allFinite(inverse);
 }
 
 /// Inverse of m by Gaussian elimination with partial pivoting (row interchanges), for a matrix

@@ -229,7 +229,7 @@ TEST_CASE("adversarial matrices: every family, float and double, against the dec
 
 TEST_CASE_TEMPLATE("regression (issue 7, fuzz): a well-conditioned X in the subnormal range is ok, not singular",
                    Scalar, float, double) {
-  // Scaled Newton starts from X itself; X^-1 (~1/denorm_min) overflows, tryInverse fails, and the
+  // Scaled Newton starts from X itself; X^-1 (~1/denorm_min) overflows, the inverse fails, and the
   // rank-deficient fallback runs: status singular, and for det X < 0 also f = +1 with k = -s_min.
   const double tiny = double(std::numeric_limits<Scalar>::denorm_min()) * (1 << 16);
   const Mat4<Scalar> m = affineOf<Scalar>(diag3(1, 2, -3) * tiny, {0, 0, 0});

@@ -218,7 +218,7 @@ InvariantReport checkDecomposition(const Mat4<Scalar>& m, const AffineDecomposit
   // A singular status is therefore only wrong below kappa_F < 1 / (1e5 eps) (~4.5e10 in double).
   if (d.status == DecomposeStatus::singular && rep.kappa < 1 / (1e5L * eps)) {
     // Known issue (reported with issue 7; regression test in tests/core/test_adversarial.cpp): scaled
-    // Newton starts from X itself, so for X in the subnormal range X^-1 overflows, tryInverse fails and
+    // Newton starts from X itself, so for X in the subnormal range X^-1 overflows, the inverse fails and
     // polarDecompose falls back to its rank-deficient path: correct factors, wrong status. Tolerated
     // here (so fuzzing goes on to find other things) unless SKEWLAB_STRICT_SUBNORMAL_STATUS is defined.
 #ifndef SKEWLAB_STRICT_SUBNORMAL_STATUS
