@@ -2,6 +2,7 @@
 // Transform: a local position / rotation / scale triple and the matrices built from it.
 #include "conventions.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -19,6 +20,12 @@ template <class Scalar> struct TransformT {
   }
 };
 using Transform = TransformT<float>;
+
+/// A quaternion's components as an array, {w, x, y, z}: the way to loop over them.
+/// Never index a glm::qua itself: its operator[] is (&x)[i], pointer arithmetic beyond one member,
+/// which GCC 12 -O3 -DNDEBUG miscompiled here (a loop over q[i] compared only part of the quaternion;
+/// found when the scene saver picked a rounding 4.5 eps away that -O2 rejected).
+template <class Scalar> std::array<Scalar, 4> quatComponents(const Quat<Scalar>& q) { return {q.w, q.x, q.y, q.z}; }
 
 /// Translation matrix T(p).
 template <class Scalar> Mat4<Scalar> translationMatrix(const Vec3<Scalar>& p) {

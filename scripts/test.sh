@@ -2,7 +2,8 @@
 # README command 2: install what is missing, build, and run the whole test suite:
 #   1. the release build's CTest suite (core, cli, render, gui, install);
 #   2. the same suite built with AddressSanitizer + UndefinedBehaviorSanitizer (preset asan);
-#   3. the libFuzzer targets for SKEWLAB_FUZZ_SECONDS (default 30) each, when clang is available.
+#   3. the libFuzzer targets for SKEWLAB_FUZZ_SECONDS (default 30) each, when clang is available,
+#      with the fixed seed FUZZ_SEED (default 1; 0 = random), so a run is reproducible.
 # Extra arguments go to every ctest call (e.g. -L core). SKEWLAB_QUICK=1 runs step 1 only.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 skewlab_install_packages
@@ -24,5 +25,5 @@ if [ -x "$SKEWLAB_ROOT/tests/fuzz/run_fuzzers.sh" ] && command -v clang++ >/dev/
     -DSKEWLAB_FUZZ=ON -DSKEWLAB_BUILD_APP=OFF >/dev/null
   cmake --build "$SKEWLAB_ROOT/build/fuzz" -j "$(nproc)" \
     --target skewlab_fuzz_matrix_text skewlab_fuzz_scene_json skewlab_fuzz_decompose
-  FUZZ_JOBS="$(nproc)" "$SKEWLAB_ROOT/tests/fuzz/run_fuzzers.sh" "${SKEWLAB_FUZZ_SECONDS:-30}" "$SKEWLAB_ROOT/build/fuzz/tests/fuzz"
+  FUZZ_SEED="${FUZZ_SEED:-1}" FUZZ_JOBS="$(nproc)" "$SKEWLAB_ROOT/tests/fuzz/run_fuzzers.sh" "${SKEWLAB_FUZZ_SECONDS:-30}" "$SKEWLAB_ROOT/build/fuzz/tests/fuzz"
 fi

@@ -1,49 +1,50 @@
-// Modified Gram-Schmidt QR with a cross-product fallback for nearly dependent columns.
+// Givens QR of a 3x3 matrix (Golub & Van Loan, 4th ed., Algorithm 5.2.4 for a 3x3).
 #include "qr.hpp"
 
-#include "matrix_util.hpp"
+#include <cmath>
+#include <initializer_list>
 
 namespace skewlab {
 
+namespace {
+
+// Phase: one Givens rotation of rows i and j (i < j) of both a and w = Q^T so far, chosen to zero
+// a's entry (row j, column col) and leave r = hypot(a_i, a_j) >= 0 in (row i, column col)
+// (Golub & Van Loan, Algorithm 5.1.3, with the sign fixed so that r >= 0). The zeroed entry is set
+// to exactly 0: it is the rotation's purpose, and what rounding leaves there is not part of A.
+template <class Scalar> void givensZero(Mat3<Scalar>& a, Mat3<Scalar>& w, int i, int j, int col) {
+  const Scalar x = a[col][i], y = a[col][j];
+  const Scalar r = std::hypot(x, y);  // no overflow or underflow for any finite x, y
+  if (!(r > Scalar(0))) return;       // both 0 already (or NaN: left for the caller's checks)
+  // Renormalised: for subnormal x, y (entries ~1e-318 beside ~1 in a graded S) r has only their few
+  // significant bits, c^2 + s^2 came out 1 +- 1e-3, and the "rotation" scaled the large entries in
+  // rows i and j (A - QR = 4e-11 ||A||; found by skewlab_fuzz_decompose). The angle may be rough
+  // then, which is harmless: the entry set to 0 below is itself ~1e-318.
+  Scalar c = x / r, s = y / r;
+  const Scalar n = std::hypot(c, s);
+  c /= n;
+  s /= n;
+  for (Mat3<Scalar>* m : {&a, &w})
+    for (int k = 0; k < 3; ++k) {
+      const Scalar mi = (*m)[k][i], mj = (*m)[k][j];
+      (*m)[k][i] = c * mi + s * mj;
+      (*m)[k][j] = -s * mi + c * mj;
+    }
+  a[col][i] = r;
+  a[col][j] = Scalar(0);
+}
+
+}  // namespace
+
 template <class Scalar> QrResult<Scalar> qrDecompose(const Mat3<Scalar>& a) {
-  using namespace decompose_detail;
-  // 16 eps: below this the Gram-Schmidt remainder is dominated by the rounding of the projections
-  // (a dot product of 3 terms plus a subtraction is a few eps of |a_j|), so its direction is noise.
-  const Scalar dependentTol = Scalar(16) * std::numeric_limits<Scalar>::epsilon();
-
-  QrResult<Scalar> out{identity3<Scalar>(), Mat3<Scalar>(Scalar(0))};
-  const Scalar big = maxAbs(a);
-  if (!(big > Scalar(0)) || !std::isfinite(big)) {
-    out.R = glm::transpose(out.Q) * a;
-    return out;
-  }
-  // Work on the power-of-two-normalised copy: lengths of 1e30-sized float columns would overflow.
-  const Mat3<Scalar> an = scaledByPow2(a, -binaryExponent(big));
-  const Scalar scale = frobeniusNorm(an);
-
-  // Phase 1: first column.
-  Vec3<Scalar> q0;
-  const Scalar len0 = glm::length(an[0]);
-  if (len0 > dependentTol * scale)
-    q0 = an[0] / len0;
-  else
-    q0 = Vec3<Scalar>(Scalar(1), Scalar(0), Scalar(0));  // a0 ~ 0: any unit vector keeps R triangular
-
-  // Phase 2: second column, modified Gram-Schmidt with one re-orthogonalisation.
-  Vec3<Scalar> w = an[1] - glm::dot(q0, an[1]) * q0;
-  w -= glm::dot(q0, w) * q0;
-  const Scalar len1 = glm::length(w);
-  const Scalar ref1 = std::max(glm::length(an[1]), scale);
-  Vec3<Scalar> q1 = len1 > dependentTol * ref1 ? w / len1 : anyPerpendicular(q0);
-
-  // Phase 3: the third column by cross product: orthonormal to working precision and det Q = +1.
-  const Vec3<Scalar> q2 = glm::cross(q0, q1);
-
-  out.Q = Mat3<Scalar>(q0, q1, q2);
-  out.R = glm::transpose(out.Q) * a;
-  // Below the diagonal Q^T A holds only rounding (q1.a0, q2.a0, q2.a1 vanish by construction).
-  out.R[0][1] = out.R[0][2] = out.R[1][2] = Scalar(0);
-  return out;
+  Mat3<Scalar> r = a;
+  Mat3<Scalar> qt(Scalar(1));  // accumulates the rotations: qt A = R, so Q = qt^T
+  // Phase 1: column 0 below the diagonal, rows (0, 2) then (0, 1): r00 = |a0| >= 0.
+  givensZero(r, qt, 0, 2, 0);
+  givensZero(r, qt, 0, 1, 0);
+  // Phase 2: column 1 below the diagonal, rows (1, 2): r11 >= 0; r22 is whatever is left.
+  givensZero(r, qt, 1, 2, 1);
+  return {glm::transpose(qt), r};
 }
 
 template QrResult<float> qrDecompose(const Mat3<float>&);

@@ -1,7 +1,12 @@
 #pragma once
-// qrDecompose: A = Q R for a 3x3 matrix by modified Gram-Schmidt, the building block of the QR
+// qrDecompose: A = Q R for a 3x3 matrix by three Givens rotations, the building block of the QR
 // eigenvalue iteration in spectral.hpp. It does NOT pivot columns and does NOT use Householder
-// reflections (for 3x3 the cross-product fallback below is enough to keep Q orthonormal).
+// reflections (three rotations are the whole job for 3x3 and keep det Q = +1).
+// It replaced modified Gram-Schmidt, whose "dependent column" test (remainder <= 16 eps ||A||)
+// swapped in an arbitrary direction for a column of size ~eps ||A|| and then discarded what that
+// left below the diagonal: on a graded S (eigenvalues 1 and ~5e-15) each QR step lost ~eps ||S||,
+// so shifted QR ran to its cap and returned eigenvalues of -75 eps ||S|| (found by
+// skewlab_fuzz_decompose in CI). Givens QR is backward stable with no tolerance at all.
 #include "../conventions.hpp"
 
 namespace skewlab {
@@ -9,18 +14,18 @@ namespace skewlab {
 /// The two factors of A = Q R.
 template <class Scalar> struct QrResult {
   Mat3<Scalar> Q;  // orthonormal columns, det Q = +1
-  Mat3<Scalar> R;  // Q^T A with its (rounding-level) strictly lower part set to 0
+  Mat3<Scalar> R;  // upper triangular, strictly lower part exactly 0
 };
 
-/// QR factorisation of a 3x3 matrix by modified Gram-Schmidt.
-///   q0 = a0 / |a0|,  q1 = normalise(a1 - (q0.a1) q0)  (re-orthogonalised once: "twice is enough"),
-///   q2 = q0 x q1,    R = Q^T A  (upper triangular).
-/// The third column comes from the cross product, not from a2, so det Q = +1 always and r22 carries
-/// the sign of det A (r22 < 0 when det A < 0). Diagonal entries r00, r11 are >= 0.
-/// Preconditions: none. Degenerate input: a column whose remaining part is <= 16 eps times its own
-/// length (or the whole matrix's norm) is treated as dependent and replaced by a unit vector
-/// perpendicular to the previous q's (cross-product fallback), so Q stays orthonormal and R upper
-/// triangular with a ~0 on the diagonal. A == 0 or non-finite A gives Q = I, R = Q^T A.
+/// QR factorisation of a 3x3 matrix by Givens rotations.
+///   R = G(1,2) G(0,1) G(0,2) A  (each G zeroes one entry below the diagonal),  Q = (G(1,2) G(0,1) G(0,2))^T.
+/// Q is a product of rotations, so det Q = +1 always; r00 = |a0| >= 0 and r11 >= 0, so r22 carries the
+/// sign of det A (r22 < 0 when det A < 0). R's strictly lower part is exactly 0.
+/// Backward stable: A + E = Q R with ||E||_F <= ~6 eps ||A||_F (Golub & Van Loan 5.1.10), whatever
+/// the spread of A's columns.
+/// Preconditions: none. Degenerate input: a column already 0 below the diagonal needs no rotation
+/// (A == 0 gives Q = I, R = 0); a rank-deficient A gives a 0 on R's diagonal. Non-finite entries
+/// make the affected rotations non-finite (the QR iteration's callers check finiteness).
 /// See also spectralDecompose (SpectralMethod::qr).
 template <class Scalar> QrResult<Scalar> qrDecompose(const Mat3<Scalar>& a);
 

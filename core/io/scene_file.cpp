@@ -6,11 +6,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <variant>
@@ -195,6 +198,14 @@ Vec3<float> vec3(const Json& value, const JsonPath& path) {
           finiteNumber(value[2], child(path, std::size_t{2}))};
 }
 
+// The rotation a file's "euler_deg" stands for, shared by the loader and the saver's shortest-text
+// search. Evaluated in double and rounded once to float, so that the quaternion a file gives is the
+// nearest float to the exact rotation of its (float) angles, whatever their size.
+Quat<float> quatFromEulerDegrees(const Vec3<float>& deg) {
+  const Vec3<double> e(radians(double(deg.x)), radians(double(deg.y)), radians(double(deg.z)));
+  return Quat<float>(quatFromEulerXYZ(e));
+}
+
 struct ParsedRotation {
   Quat<float> q;
   RotationForm form;
@@ -206,7 +217,7 @@ ParsedRotation rotation(const Json& value, const JsonPath& path) {
   requireKeys(value, path, {"euler_deg", "quaternion"});
   if (value.contains("euler_deg")) {
     const Vec3<float> e = vec3(value["euler_deg"], child(path, "euler_deg"));
-    return {quatFromEulerXYZ(Vec3<float>(radians(e.x), radians(e.y), radians(e.z))), RotationForm::euler};
+    return {quatFromEulerDegrees(e), RotationForm::euler};
   }
   const JsonPath qp = child(path, "quaternion");
   const Json& q = value["quaternion"];
@@ -368,9 +379,43 @@ Json floatNumber(float f) {
 
 Json floatArray(const Vec3<float>& v) { return Json::array({floatNumber(v.x), floatNumber(v.y), floatNumber(v.z)}); }
 
-// Euler angles recovered from the stored quaternion carry float noise (38 -> 37.999996); 1e-4 degree
-// is below the quaternion's own float resolution, so rounding to it loses nothing real.
-float roundedDegrees(float radiansValue) { return std::round(degrees(radiansValue) * 1e4f) / 1e4f; }
+// The "euler_deg" to save for a node whose rotation is held as the float quaternion q: q's Euler
+// angles, written with the fewest decimals that give q back.
+//  * The angles are extracted in double. Near gimbal lock x and z are ill-conditioned (only x +- z is
+//    well determined) and the float extraction was off by ~3e-6 rad: [1, 91, 36] came back with the
+//    quaternion 1.3e-6 away (found by skewlab_fuzz_scene_json in CI).
+//  * The exact angles of a float quaternion are noisy decimals (38 -> 37.9999996), so the text is the
+//    shortest rounding, 0 to 6 decimals for all three, whose reload (quatFromEulerDegrees) is within
+//    4 float eps of q (up to sign); failing that, the float nearest each exact angle. 4 eps: that
+//    fallback itself is within ~2 eps (each angle's float rounding, <= 5.4e-6 deg, moves q by
+//    <= 0.4 eps, and q is rounded once), so a shorter text is taken only when it is as faithful up
+//    to 2 eps. (The old rule, always 4 decimals, moved q by up to 1.3e-6 = 11 eps.)
+//  * -0 is written as 0.
+Vec3<float> savedEulerDegrees(const Quat<float>& q) {
+  const Vec3<double> exact = eulerXYZFromQuat(Quat<double>(q));
+  const Vec3<double> deg(degrees(exact.x), degrees(exact.y), degrees(exact.z));
+  auto distance = [&](const Vec3<float>& candidate) {
+    const std::array<float, 4> back = quatComponents(quatFromEulerDegrees(candidate)), want = quatComponents(q);
+    float same = 0, negated = 0;
+    for (int i = 0; i < 4; ++i) {
+      same = std::max(same, std::abs(back[i] - want[i]));
+      negated = std::max(negated, std::abs(back[i] + want[i]));
+    }
+    return std::min(same, negated);
+  };
+  auto noNegativeZero = [](Vec3<float> v) {
+    for (int i = 0; i < 3; ++i) v[i] = v[i] == 0.0f ? 0.0f : v[i];
+    return v;
+  };
+  const float tolerance = 4 * std::numeric_limits<float>::epsilon();
+  double scale = 1;
+  for (int decimals = 0; decimals <= 6; ++decimals, scale *= 10) {
+    const Vec3<float> candidate(float(std::round(deg.x * scale) / scale), float(std::round(deg.y * scale) / scale),
+                                float(std::round(deg.z * scale) / scale));
+    if (distance(candidate) <= tolerance) return noNegativeZero(candidate);
+  }
+  return noNegativeZero(Vec3<float>(deg));
+}
 
 std::string serializeScene(const Scene& scene) {
   Json nodes = Json::array();
@@ -382,8 +427,7 @@ std::string serializeScene(const Scene& scene) {
     j["parent"] = n.parent == kNoParent ? Json(nullptr) : Json(h[n.parent].name);
     j["position"] = floatArray(n.local.position);
     if (n.rotationForm == RotationForm::euler) {
-      const Vec3<float> e = eulerXYZFromQuat(n.local.rotation);
-      j["rotation"] = {{"euler_deg", floatArray({roundedDegrees(e.x), roundedDegrees(e.y), roundedDegrees(e.z)})}};
+      j["rotation"] = {{"euler_deg", floatArray(savedEulerDegrees(n.local.rotation))}};
     } else {
       const Quat<float>& q = n.local.rotation;
       j["rotation"] = {{"quaternion", {{"w", floatNumber(q.w)}, {"x", floatNumber(q.x)}, {"y", floatNumber(q.y)}, {"z", floatNumber(q.z)}}}};

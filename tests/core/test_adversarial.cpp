@@ -10,6 +10,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -354,4 +355,61 @@ TEST_CASE("regression (issue 7, fuzz): plain Newton on a nearly rank-1 X at scal
   CHECK(rep.kappa < 1e10L);
   CHECK(toString(d.status) != "singular");
   CHECK(rep.violation == nullptr);
+}
+
+// Found by skewlab_fuzz_decompose in CI (2026-12-15): shifted QR spectral on the S of a graded X
+// (||X||_F 2.7e296, the other two singular values ~1e282, kappa_F 4.9e14). Gram-Schmidt QR called
+// the small trailing columns "dependent" (remainder <= 16 eps ||A||), substituted an arbitrary
+// direction and zeroed what that left below the diagonal, losing ~eps ||S|| per step: 19 steps
+// without converging, eigenvalues -4.2e282 and -4.5e282 (-75 eps ||S||), which sent X down the
+// rank-deficient path (status singular) with a reconstruction of 129 eps > the contract's 128.
+// qrDecompose is now Givens QR (backward stable, no tolerance).
+TEST_CASE("regression (fuzz, CI): shifted QR on a graded S converges to non-negative eigenvalues") {
+  const double entries[12] = {0x1.3000000003fecp-1020,  0x1.a7a287ab6p+248,      0x1.a7a7a7ap+984,
+                              0x1.a7a79fa7a7a7ap+936,   0x1.a7a7a7a7a7a7ap+936,  0x0.0ec297a7a7a7ap-1022,
+                              0x0.1210013p-1022,        0x1.a0000000003p+936,    0x1.a7a7d7a7a7a7ap+936,
+                              0x0.00000007a7a7ap-1022,  0.0,                     0.0};
+  Mat4<double> m(1.0);
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 3; ++r) m[c][r] = entries[c * 3 + r];
+  AffineOptions options;
+  options.spectral.method = SpectralMethod::qr;
+  options.snuggleReference = glm::mat3_cast(glm::normalize(Quat<double>(1, 1, 1, 1)));
+  const AffineDecomposition<double> d = affineDecompose(m, options);
+  const InvariantReport rep = checkDecomposition(m, d, options);
+  CHECK(rep.kappa < 1e15L);
+  CHECK(toString(d.status) == "ok");
+  CHECK(d.spectralIterations < options.spectral.maxIterations);
+  CHECK(rep.violation == nullptr);
+  // The default (Jacobi) route gives the same stretch factors: the two spectral methods cross-check.
+  const AffineDecomposition<double> viaJacobi = affineDecompose(m);
+  std::array<double, 3> kq{d.k.x, d.k.y, d.k.z}, kj{viaJacobi.k.x, viaJacobi.k.y, viaJacobi.k.z};
+  std::sort(kq.begin(), kq.end());
+  std::sort(kj.begin(), kj.end());
+  // Both backward stable on the same S: eigenvalues within 16 eps ||S||_F of it each (spectral.hpp).
+  for (int i = 0; i < 3; ++i) CHECK(std::abs(kq[i] - kj[i]) <= 32 * kEps<double> * double(rep.normX));
+}
+
+// Found by skewlab_fuzz_decompose (FUZZ_SEED=1) right after the switch to Givens QR: X nearly rank 2
+// with a column ~1e-173 beside ~1e144, so the power-of-two-normalised S has subnormal entries. The
+// Givens c, s computed from subnormal x, y had c^2 + s^2 = 1 +- 1e-3 and scaled rather than rotated
+// the large entries: S - U K U^T = 5e-11 ||S||. c, s are now renormalised.
+TEST_CASE("regression (fuzz): unshifted QR on an S with subnormal entries reconstructs to working precision") {
+  const double entries[12] = {-0x1.dddddddddddddp+478, -0x1.dddddddddddddp+478, -0x1.ddddde3ddddddp+478,
+                              0x1.c1c1c1c1cddddp-574,  0x0.11c1c1c1c1c1cp-1022, 0x1.61c1c1c1c1cp-670,
+                              0x1.c1c1c1c161616p-574,  0x1.c1c1c1cp-574,        -0x1.c1c1c1c1c1c1cp+466,
+                              0x0.0002c00ddddddp-1022, 0x1.2010062p-541,        0x0.0000000ddddddp-1022};
+  Mat4<double> m(1.0);
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 3; ++r) m[c][r] = entries[c * 3 + r];
+  AffineOptions options;
+  options.polar.method = PolarMethod::newton;
+  options.spectral.method = SpectralMethod::qr;
+  options.spectral.qrShift = false;
+  const AffineDecomposition<double> d = affineDecompose(m, options);
+  const InvariantReport rep = checkDecomposition(m, d, options);
+  CHECK(toString(d.status) == "singular");  // kappa_F is infinite to long double (s3 ~ 1e-173 / 1e144)
+  CHECK(rep.violation == nullptr);
+  // The contract's 128 eps for a singular status; the old result was 5.1e-11 = 2.3e5 eps.
+  CHECK(rep.reconstruction <= 128 * kEps<double>);
 }

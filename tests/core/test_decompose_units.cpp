@@ -64,8 +64,8 @@ TEST_CASE_TEMPLATE("qrDecompose: A = Q R, Q proper orthonormal, R upper triangul
     const QrResult<Scalar> qr = qrDecompose(a);
     const Mat3<double> q(qr.Q), r(qr.R);
     const double scale = std::max(frob(Mat3<double>(a)), 1e-300);
-    // Gram-Schmidt with re-orthogonalisation: orthogonal to a few eps per entry (32 eps in F-norm);
-    // A - Q R is one 3-term product per entry (16 eps relative).
+    // Three Givens rotations: each rounds c, s and the rotated entries to ~1 eps, so Q is orthogonal
+    // to a few eps per entry (32 eps in F-norm) and A - Q R is ~6 eps ||A|| (16 eps: 2.5x margin).
     CHECK(frob(glm::transpose(q) * q - Mat3<double>(1.0)) <= 32 * eps);
     CHECK(std::abs(glm::determinant(q) - 1.0) <= 48 * eps);
     CHECK(frob(Mat3<double>(a) - q * r) <= 16 * eps * scale);
@@ -84,6 +84,45 @@ TEST_CASE_TEMPLATE("qrDecompose: A = Q R, Q proper orthonormal, R upper triangul
   check(zeroColumn);
   check(Mat3<double>(0.0));
   check(diag3(-1, 2, 3));  // det < 0: r22 takes the sign
+  // A graded S with a subnormal column (found by skewlab_fuzz_decompose: from subnormal x, y the
+  // Givens c, s had c^2 + s^2 = 1 +- 1e-3, and A - Q R was 4e-11 ||A|| in double).
+  const double sub = double(std::numeric_limits<Scalar>::denorm_min());
+  Mat3<double> graded;
+  graded[0] = Vec3<double>(0.8083, -530 * sub, 6.19e-5);
+  graded[1] = Vec3<double>(-530 * sub, -1300 * sub, 380 * sub);
+  graded[2] = Vec3<double>(6.19e-5, 380 * sub, 8.76e-5);
+  check(graded);
+  graded[0].x = 0;  // and with the subnormal column first
+  check(glm::transpose(graded));
+}
+
+// The spread that broke Gram-Schmidt QR (regression in test_adversarial.cpp): an eigenvalue 1 and two
+// of ~20 and ~50 eps, coupled. QR must be backward stable column by column, not just overall.
+TEST_CASE_TEMPLATE("qrDecompose and shifted QR iteration on a graded matrix (columns of 1 and ~eps)", Scalar, float, double) {
+  const double eps = double(kEps<Scalar>);
+  RandomMatrices rnd(31);
+  for (int trial = 0; trial < 100; ++trial) {
+    // V mixes the small pair freely and tilts them against the large axis by ~10 eps.
+    const double tilt = 10 * eps * rnd.uniform(-1, 1);
+    const double turn = rnd.uniform(0, 6.283185307179586);
+    const Mat3<double> v = glm::mat3_cast(glm::angleAxis(turn, Vec3<double>(1, 0, 0)) * glm::angleAxis(tilt, Vec3<double>(0, 0, 1)));
+    const double small1 = 20 * eps * rnd.uniform(0.5, 1.5), small2 = 50 * eps * rnd.uniform(0.5, 1.5);
+    const Mat3<Scalar> s(v * diag3(1, small1, small2) * glm::transpose(v));
+    const double normS = frob(Mat3<double>(s));
+    // The QR factorisation itself, on S - mu I with mu at the small eigenvalues (the iteration's case).
+    const Mat3<Scalar> shifted = s - Mat3<Scalar>(Scalar(small1));
+    const QrResult<Scalar> qr = qrDecompose(shifted);
+    CHECK(frob(Mat3<double>(shifted) - Mat3<double>(qr.Q) * Mat3<double>(qr.R)) <= 16 * eps * frob(Mat3<double>(shifted)));
+    SpectralOptions options;
+    options.method = SpectralMethod::qr;
+    const SpectralResult<Scalar> r = spectralDecompose(s, options);
+    CHECK(r.converged);
+    std::multiset<double> ks{double(r.k.x), double(r.k.y), double(r.k.z)};
+    const double expected[3] = {std::min(small1, small2), std::max(small1, small2), 1};
+    int i = 0;
+    // Backward stable: each eigenvalue within 16 eps ||S||_F of S's (S's own rounding is ~2 eps).
+    for (double k : ks) CHECK(std::abs(k - expected[i++]) <= 16 * eps * normS);
+  }
 }
 
 TEST_CASE_TEMPLATE("spectralDecompose: known eigenvalues, both methods, degenerate input", Scalar, float, double) {

@@ -7,6 +7,7 @@
 #include <skewlab/io/atomic_write.hpp>
 #include <skewlab/io/scene_file.hpp>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -47,10 +48,11 @@ void checkSameScene(const Scene& a, const Scene& b) {
     CHECK(x.shape.width == y.shape.width);
     CHECK(x.shape.height == y.shape.height);
     CHECK(x.rotationForm == y.rotationForm);
-    // Euler-form rotations go through degrees rounded to 1e-4 deg (below float resolution of the
-    // quaternion, ~1e-5 rad = 6e-4 deg): the rotation matrices agree to 64 float eps.
+    // Euler-form rotations come back within 4 float eps per quaternion component (savedEulerDegrees);
+    // matrix entries are quadratic in q (|d r_ij| <= 4 |q| |dq| = 16 eps), and mat3_cast rounds each
+    // side by ~3 eps: 32 eps.
     CHECK(test::maxAbsDiff(glm::mat3_cast(x.local.rotation), glm::mat3_cast(y.local.rotation)) <=
-          64 * test::eps<float>());
+          32 * test::eps<float>());
   }
 }
 
@@ -132,18 +134,68 @@ TEST_CASE("a quaternion with a huge component normalises, saves and loads again"
 
 // Found by skewlab_fuzz_scene_json: near gimbal lock the saved pitch came from asin(sin y), which
 // amplifies float rounding by 1 / cos y: 91 degrees was saved as 89.0003 and reloaded 1.9e-6 off.
-TEST_CASE("Euler angles near gimbal lock survive save and load") {
+// Then (CI, 2026-12-15) [1, 91, 36]: with the pitch right, x and z (ill-conditioned there: only
+// x + z is well determined) were extracted in float and rounded to 1e-4 degree, 1.3e-6 off.
+namespace {
+// max_i |a_i - sign b_i| over the quaternion's components, the sign taken from a.b (q and -q are
+// the same rotation).
+float quaternionDistance(const Quat<float>& a, const Quat<float>& b) {
+  const float sign = glm::dot(a, b) < 0.0f ? -1.0f : 1.0f;
+  const std::array<float, 4> ca = quatComponents(a), cb = quatComponents(b);  // never a[k]: see quatComponents
+  float d = 0;
+  for (int k = 0; k < 4; ++k) d = std::max(d, std::abs(ca[k] - sign * cb[k]));
+  return d;
+}
+Scene oneEulerNode(const Vec3<float>& degreesXYZ) {
   const std::string text = R"({"format": "skewlab-scene", "version": 1, "name": "c", "nodes": [
-    {"name": "A", "parent": null, "rotation": {"euler_deg": [0, 91, 18]}}]})";
+    {"name": "A", "parent": null, "rotation": {"euler_deg": [)" +
+                           std::to_string(degreesXYZ.x) + ", " + std::to_string(degreesXYZ.y) + ", " +
+                           std::to_string(degreesXYZ.z) + "]}}]}";
   const SceneLoadResult r = parseScene(text, "gimbal.json");
   REQUIRE_MESSAGE(r, r.error);
-  const SceneLoadResult back = parseScene(serializeScene(*r.scene), "mem");
-  REQUIRE_MESSAGE(back, back.error);
-  const Quat<float> a = r.scene->hierarchy[0].local.rotation, b = back.scene->hierarchy[0].local.rotation;
-  // Same rotation up to the sign of q; 1e-6 = ~8 float eps: the save rounds each angle to 1e-4 degree
-  // (8.7e-7 rad at most, half of that per quaternion component), plus the float rounding of the trip.
-  const float sign = glm::dot(a, b) < 0.0f ? -1.0f : 1.0f;
-  for (int k = 0; k < 4; ++k) CHECK(std::abs(a[k] - sign * b[k]) <= 1e-6f);
+  return *r.scene;
+}
+}  // namespace
+
+TEST_CASE("Euler angles near gimbal lock survive save and load") {
+  // 4 eps is the saver's contract (scene_file.cpp, savedEulerDegrees): the shortest text whose reload
+  // is within 4 float eps of the stored quaternion, else the float nearest each exact angle (~2 eps).
+  const float tolerance = 4 * std::numeric_limits<float>::epsilon();
+  std::vector<Vec3<float>> angles{{0, 91, 18}, {1, 91, 36}, {0, 90, 0}, {-179, -90, 179}, {45, 89.999f, -30}};
+  test::Random rng(2026);
+  for (int i = 0; i < 2000; ++i)  // pitch within 1 degree of +-90, the other two anywhere
+    angles.emplace_back(float(rng.uniform(-180, 180)), float((rng.chance(0.5) ? 90 : -90) + rng.uniform(-1, 1)),
+                        float(rng.uniform(-180, 180)));
+  for (int i = 0; i < 2000; ++i)
+    angles.emplace_back(float(rng.uniform(-180, 180)), float(rng.uniform(-90, 90)), float(rng.uniform(-180, 180)));
+  float worst = 0;
+  for (const Vec3<float>& e : angles) {
+    CAPTURE(e.x);
+    CAPTURE(e.y);
+    CAPTURE(e.z);
+    const Scene scene = oneEulerNode(e);
+    const SceneLoadResult back = parseScene(serializeScene(scene), "mem");
+    REQUIRE_MESSAGE(back, back.error);
+    const float d = quaternionDistance(scene.hierarchy[0].local.rotation, back.scene->hierarchy[0].local.rotation);
+    worst = std::max(worst, d);
+    CHECK(d <= tolerance);
+  }
+  MESSAGE("worst quaternion change over a save and load: " << worst / std::numeric_limits<float>::epsilon() << " eps");
+}
+
+TEST_CASE("saved Euler angles are the short decimals a person typed, and never -0") {
+  const Scene scene = oneEulerNode({0, 0, 38});
+  const std::string saved = serializeScene(scene);
+  CAPTURE(saved);
+  // The quaternion of 38 degrees is 37.9999996 degrees exactly; the shortest faithful text is 38.
+  CHECK(saved.find("\"euler_deg\": [\n          0.0,\n          0.0,\n          38.0\n") != std::string::npos);
+  CHECK(saved.find("-0.0") == std::string::npos);
+  const Scene mixed = oneEulerNode({12.5f, -33.25f, 170});
+  const std::string savedMixed = serializeScene(mixed);
+  CAPTURE(savedMixed);
+  CHECK(savedMixed.find("12.5,") != std::string::npos);
+  CHECK(savedMixed.find("-33.25,") != std::string::npos);
+  CHECK(savedMixed.find("170.0\n") != std::string::npos);
 }
 
 TEST_CASE("each kind of malformed scene gives one clear error with its position") {

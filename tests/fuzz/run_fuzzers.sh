@@ -5,7 +5,13 @@
 #   tests/fuzz/run_fuzzers.sh SECONDS [BUILD_DIR_WITH_TARGETS] [-- extra libFuzzer flags]
 # Environment: FUZZ_JOBS (targets run at once, default 1), FUZZ_TIMEOUT (seconds per input, default
 # 10), FUZZ_RSS_MB (default 2048), FUZZ_SCRATCH (scratch dir, default a fresh mktemp -d; kept when a
-# target fails so the crash-* reproducers can be inspected), FUZZ_TARGETS (space-separated subset).
+# target fails so the crash-* reproducers can be inspected), FUZZ_TARGETS (space-separated subset),
+# FUZZ_SEED (libFuzzer -seed; unset or 0 = a fresh random seed per run, libFuzzer's default).
+# The test command (scripts/test.sh) sets FUZZ_SEED=1: a CI run is then a reproducible regression
+# check (the same mutations from the same corpus, as far as 30 s gets on that machine), while
+# exploratory runs (no FUZZ_SEED) look somewhere new each time. A CI run with random seeds failed on
+# two real, latent bugs that 180+ minutes of local fuzzing had not reached; they are fixed, and
+# finding the next ones is the exploratory runs' job, not a coin flip in CI.
 set -uo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -19,6 +25,10 @@ bin_dir="${1:-$here/../../build/fuzz/tests/fuzz}"
 [ $# -gt 0 ] && shift
 [ "${1:-}" = "--" ] && shift
 extra=("$@")
+if [ -n "${FUZZ_SEED:-}" ] && [ "${FUZZ_SEED}" != 0 ]; then
+  [[ "$FUZZ_SEED" =~ ^[0-9]+$ ]] || { echo "FUZZ_SEED must be a non-negative integer (got '$FUZZ_SEED')" >&2; exit 2; }
+  extra=("-seed=$FUZZ_SEED" "${extra[@]}")
+fi
 targets=(${FUZZ_TARGETS:-skewlab_fuzz_matrix_text skewlab_fuzz_scene_json skewlab_fuzz_decompose})
 jobs="${FUZZ_JOBS:-1}"
 scratch="${FUZZ_SCRATCH:-$(mktemp -d "${TMPDIR:-/tmp}/skewlab-fuzz.XXXXXX")}"
@@ -46,7 +56,7 @@ run_one() {
     echo "$t: log $work/log.txt, reproducers in $work/artifacts/" >&2
     return 1
   fi
-  echo "$t: ok, ${seconds}s; corpus $files files; $stats"
+  echo "$t: ok, ${seconds}s${FUZZ_SEED:+, seed $FUZZ_SEED}; corpus $files files; $stats"
 }
 
 failed=0

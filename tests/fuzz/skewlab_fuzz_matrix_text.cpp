@@ -47,8 +47,8 @@ bool sceneFinite(const Scene& scene) {
     const auto& t = n.local;
     for (int i = 0; i < 3; ++i)
       if (!std::isfinite(t.position[i]) || !std::isfinite(t.scale[i])) return false;
-    for (int i = 0; i < 4; ++i)
-      if (!std::isfinite(t.rotation[i])) return false;
+    for (float c : quatComponents(t.rotation))  // never rotation[i]: see quatComponents
+      if (!std::isfinite(c)) return false;
     if (!std::isfinite(n.shape.width) || !std::isfinite(n.shape.height)) return false;
   }
   return true;

@@ -4,6 +4,7 @@
 #include <skewlab/io/scene_file.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -43,8 +44,8 @@ bool finiteScene(const Scene& scene) {
   for (const auto& n : scene.hierarchy.nodes()) {
     for (int i = 0; i < 3; ++i)
       if (!std::isfinite(n.local.position[i]) || !std::isfinite(n.local.scale[i])) return false;
-    for (int i = 0; i < 4; ++i)
-      if (!std::isfinite(n.local.rotation[i])) return false;
+    for (float c : quatComponents(n.local.rotation))  // never rotation[i]: see quatComponents
+      if (!std::isfinite(c)) return false;
     if (!(n.shape.width > 0) || !(n.shape.height > 0) || !std::isfinite(n.shape.width) || !std::isfinite(n.shape.height))
       return false;
   }
@@ -81,9 +82,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     auto close = [](float x, float y) { return std::abs(x - y) <= 1e-6f * std::max({1.0f, std::abs(x), std::abs(y)}); };
     for (int k = 0; k < 3; ++k) require(close(a.position[k], b.position[k]) && close(a.scale[k], b.scale[k]));
     bool same = true, negated = true;
+    const std::array<float, 4> ca = quatComponents(a.rotation), cb = quatComponents(b.rotation);
     for (int k = 0; k < 4; ++k) {
-      same = same && close(a.rotation[k], b.rotation[k]);
-      negated = negated && close(a.rotation[k], -b.rotation[k]);
+      same = same && close(ca[k], cb[k]);
+      negated = negated && close(ca[k], -cb[k]);
     }
     require(same || negated);
   }
