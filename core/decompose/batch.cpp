@@ -1,5 +1,5 @@
 // Batched affine decomposition: kernel choice at run time, the scalar path, and the conversion of the
-// SIMD kernel's lanes (batch_avx2.cpp) into BatchDecomposition or shear-free matrices.
+// SIMD kernels' lanes (batch_avx2.cpp, batch_avx512.cpp) into BatchDecomposition or shear-free matrices.
 // It does NOT contain SIMD code (this file is compiled for the baseline ISA) and does NOT decide
 // per lane whether the SIMD result is usable (the kernel flags such lanes; they are redone here by
 // affineDecompose).
@@ -13,28 +13,45 @@ namespace skewlab {
 
 namespace {
 
-using batch_detail::kLanes;
 using batch_detail::LaneBlock;
 
-// glm stores a 4x4 as 16 contiguous scalars, column by column; the kernel reads them as such.
+// glm stores a 4x4 as 16 contiguous scalars, column by column; the kernels read them as such.
 static_assert(sizeof(Mat4<float>) == 16 * sizeof(float));
 
-bool cpuHasAvx2() {
+bool cpuSupports(BatchKernel kernel) {
 #if defined(__x86_64__) || defined(__i386__)
-  static const bool has = [] {
+  static const bool avx2 = [] {
     __builtin_cpu_init();
     return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
   }();
-  return has;
+  // libgcc's and compiler-rt's AVX-512 feature bits include the OS check (XCR0 saves the zmm state).
+  static const bool avx512 = [] {
+    __builtin_cpu_init();
+    return avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+  }();
+  return kernel == BatchKernel::avx512 ? avx512 : kernel == BatchKernel::avx2 ? avx2 : true;
 #else
-  return false;
+  return kernel == BatchKernel::scalar || kernel == BatchKernel::automatic;
 #endif
 }
 
 BatchKernel resolve(BatchKernel requested, bool isFloat) {
   if (requested == BatchKernel::scalar || !isFloat) return BatchKernel::scalar;
+  if (requested == BatchKernel::avx2) return batchKernelAvailable(BatchKernel::avx2) ? BatchKernel::avx2 : BatchKernel::scalar;
+  if (batchKernelAvailable(BatchKernel::avx512)) return BatchKernel::avx512;  // automatic, or avx512 asked for
   return batchKernelAvailable(BatchKernel::avx2) ? BatchKernel::avx2 : BatchKernel::scalar;
 }
+
+// One step of a resolved SIMD kernel: how many matrices it takes and where it is.
+struct SimdStep {
+  int lanes;
+  void (*run)(const float* matrices, int count, LaneBlock& out, bool wantU);
+};
+SimdStep simdStep(BatchKernel kernel) {
+  return kernel == BatchKernel::avx512 ? SimdStep{batch_detail::kAvx512Lanes, batch_detail::decomposeLanesAvx512}
+                                       : SimdStep{batch_detail::kAvx2Lanes, batch_detail::decomposeLanesAvx2};
+}
+bool isSimd(BatchKernel kernel) { return kernel == BatchKernel::avx2 || kernel == BatchKernel::avx512; }
 
 // The batch returns factors only: no residuals, no candidate angles (the other fields are the same
 // as with the default options).
@@ -75,13 +92,17 @@ std::string_view toString(BatchKernel kernel) {
     case BatchKernel::automatic: return "automatic";
     case BatchKernel::scalar: return "scalar";
     case BatchKernel::avx2: return "avx2";
+    case BatchKernel::avx512: return "avx512";
   }
   return "unknown";
 }
 
 bool batchKernelAvailable(BatchKernel kernel) {
-  if (kernel != BatchKernel::avx2) return true;
-  return batch_detail::avx2KernelCompiled() && cpuHasAvx2();
+  switch (kernel) {
+    case BatchKernel::avx2: return batch_detail::avx2KernelCompiled() && cpuSupports(BatchKernel::avx2);
+    case BatchKernel::avx512: return batch_detail::avx512KernelCompiled() && cpuSupports(BatchKernel::avx512);
+    default: return true;
+  }
 }
 
 template <class Scalar>
@@ -91,11 +112,12 @@ BatchReport affineDecomposeBatch(std::span<const Mat4<Scalar>> in, BatchDecompos
   report.kernel = resolve(options.kernel, std::is_same_v<Scalar, float>);
   out.resize(in.size());
   if constexpr (std::is_same_v<Scalar, float>) {
-    if (report.kernel == BatchKernel::avx2) {
+    if (isSimd(report.kernel)) {
+      const SimdStep step = simdStep(report.kernel);
       LaneBlock block;
-      for (std::size_t base = 0; base < in.size(); base += kLanes) {
-        const int count = static_cast<int>(std::min<std::size_t>(kLanes, in.size() - base));
-        batch_detail::decomposeLanesAvx2(&in[base][0][0], count, block, true);
+      for (std::size_t base = 0; base < in.size(); base += step.lanes) {
+        const int count = static_cast<int>(std::min<std::size_t>(step.lanes, in.size() - base));
+        step.run(&in[base][0][0], count, block, true);
         noteVectorLanes(block, count, report);
         for (int l = 0; l < count; ++l) {
           const std::size_t i = base + static_cast<std::size_t>(l);
@@ -133,11 +155,12 @@ BatchReport rebuildShearFreeBatch(std::span<const Mat4<Scalar>> in, std::span<Ma
   report.items = std::min(in.size(), out.size());
   report.kernel = resolve(options.kernel, std::is_same_v<Scalar, float>);
   if constexpr (std::is_same_v<Scalar, float>) {
-    if (report.kernel == BatchKernel::avx2) {
+    if (isSimd(report.kernel)) {
+      const SimdStep step = simdStep(report.kernel);
       LaneBlock block;
-      for (std::size_t base = 0; base < report.items; base += kLanes) {
-        const int count = static_cast<int>(std::min<std::size_t>(kLanes, report.items - base));
-        batch_detail::decomposeLanesAvx2(&in[base][0][0], count, block, false);
+      for (std::size_t base = 0; base < report.items; base += step.lanes) {
+        const int count = static_cast<int>(std::min<std::size_t>(step.lanes, report.items - base));
+        step.run(&in[base][0][0], count, block, false);
         noteVectorLanes(block, count, report);
         for (int l = 0; l < count; ++l) {
           const std::size_t i = base + static_cast<std::size_t>(l);

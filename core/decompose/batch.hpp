@@ -1,6 +1,7 @@
 #pragma once
-// Batched affine decomposition: many float matrices at once, 16 per step (two 8-lane registers)
-// with AVX2+FMA when the CPU has it, otherwise item by item through the scalar affineDecompose. Two entry points:
+// Batched affine decomposition: many float matrices at once, 16 per step with AVX-512 or 8 per step
+// with AVX2+FMA (chosen at run time from what the CPU has), otherwise item by item through the
+// scalar affineDecompose. Both SIMD kernels are one source (batch_kernel.inl). Two entry points:
 //   * affineDecomposeBatch   -> BatchDecomposition (per-field arrays: t, R, U, k, f, status);
 //   * rebuildShearFreeBatch  -> the shear-free matrices T R diag(f k), what the "decompose"
 //                               hierarchy policy needs (see recomposeShearFree).
@@ -27,12 +28,13 @@ namespace skewlab {
 
 /// Which implementation runs a batch.
 enum class BatchKernel {
-  automatic,  // avx2 if compiled in and the CPU supports AVX2 and FMA, else scalar
+  automatic,  // the widest available: avx512, else avx2, else scalar
   scalar,     // affineDecompose item by item (bit-identical to it); always available
-  avx2,       // 8 float lanes per step; falls back to scalar if unavailable
+  avx2,       // 8 float lanes per step (AVX2 + FMA); falls back to scalar if unavailable
+  avx512,     // 16 float lanes per step (AVX-512F + DQ), the same kernel; falls back as automatic
 };
 
-/// "automatic", "scalar" or "avx2".
+/// "automatic", "scalar", "avx2" or "avx512".
 std::string_view toString(BatchKernel kernel);
 
 /// True if `kernel` can run on this build and CPU (automatic and scalar always can).
@@ -44,7 +46,7 @@ struct BatchOptions {
 
 /// What a batch call did: the kernel that actually ran and how the items were split.
 struct BatchReport {
-  BatchKernel kernel = BatchKernel::scalar;  // resolved: scalar or avx2, never automatic
+  BatchKernel kernel = BatchKernel::scalar;  // resolved: scalar, avx2 or avx512, never automatic
   std::size_t items = 0;
   std::size_t vectorItems = 0;        // finished by the SIMD kernel
   std::size_t scalarItems = 0;        // finished by affineDecompose (all of them for the scalar kernel)
@@ -75,7 +77,7 @@ template <class Scalar> struct BatchDecomposition {
 
 /// Decomposes every matrix of `in` as affineDecompose(in[i]) with default options would.
 ///   in[i] = T F R U K U^T;  out is resized to in.size().
-/// Phases per lane (AVX2): power-of-two normalisation; conditioning test; scaled Newton polar
+/// Phases per lane (SIMD kernels): power-of-two normalisation; conditioning test; scaled Newton polar
 ///   (Higham 1986) with the scalar stopping test; S = sym(Q^T X); cyclic Jacobi (Golub & Van Loan
 ///   8.5) with the scalar negligibility test; identity snuggle as the maximal trace of U C_i among
 ///   the 24 candidates (Shoemake & Duff 1992; Shoemake, Graphics Gems IV).
@@ -97,29 +99,38 @@ BatchReport rebuildShearFreeBatch(std::span<const Mat4<Scalar>> in, std::span<Ma
 
 namespace batch_detail {
 
-/// Lanes per SIMD step: two AVX2 registers of 8 floats, interleaved for instruction-level parallelism.
-inline constexpr int kLanes = 8;
+/// Lanes per SIMD step of each kernel, and the most any kernel uses (the size of a LaneBlock).
+inline constexpr int kAvx2Lanes = 8;     // one 256-bit register of floats
+inline constexpr int kAvx512Lanes = 32;  // two 512-bit registers of floats
+inline constexpr int kMaxLanes = 32;   // scalarLanes holds one bit per lane
 
-/// One step's results of the SIMD kernel, structure of arrays: entry e of lane l is x[e][l];
-/// matrices column-major (e = column * 3 + row). Internal to batch.cpp / batch_avx2.cpp.
-struct alignas(32) LaneBlock {
-  float q[9][kLanes];  // polar factor Q (= F R)
-  float u[9][kLanes];  // snuggled U (only when asked for)
-  float k[3][kLanes];  // snuggled k
-  float f[kLanes];     // sign of det Q
-  int polarIterations[kLanes];
-  int jacobiSweeps[kLanes];
+/// One step's results of a SIMD kernel, structure of arrays: entry e of lane l is x[e][l];
+/// matrices column-major (e = column * 3 + row). Internal to batch.cpp / batch_avx2.cpp /
+/// batch_avx512.cpp; a kernel writes its own lane count of each row.
+struct alignas(64) LaneBlock {
+  float q[9][kMaxLanes];  // polar factor Q (= F R)
+  float u[9][kMaxLanes];  // snuggled U (only when asked for)
+  float k[3][kMaxLanes];  // snuggled k
+  float f[kMaxLanes];     // sign of det Q
+  int polarIterations[kMaxLanes];
+  int jacobiSweeps[kMaxLanes];
   unsigned scalarLanes;  // bit l set: lane l must be recomputed by affineDecompose
 };
 
 /// True when batch_avx2.cpp was compiled with the AVX2 kernel (x86-64 with GCC or Clang).
 bool avx2KernelCompiled();
+/// True when batch_avx512.cpp was compiled with the AVX-512 kernel (x86-64 with GCC or Clang).
+bool avx512KernelCompiled();
 
-/// Runs the kernel on `count` (1..kLanes) consecutive column-major 4x4 float matrices (16 floats each).
-/// Lanes >= count are padded with the identity; their results are meaningless and never flagged.
-/// wantU = false leaves out.u unwritten (the shear-free rebuild does not need it).
+/// Runs the AVX2 kernel on `count` (1..kAvx2Lanes) consecutive column-major 4x4 float matrices
+/// (16 floats each). Lanes >= count are padded with the identity; their results are meaningless and
+/// never flagged. wantU = false leaves out.u unwritten (the shear-free rebuild does not need it).
 /// Precondition: avx2KernelCompiled() and the CPU supports AVX2 and FMA.
 void decomposeLanesAvx2(const float* matrices, int count, LaneBlock& out, bool wantU);
+
+/// The same kernel (batch_kernel.inl) for 1..kAvx512Lanes matrices with AVX-512F+DQ.
+/// Precondition: avx512KernelCompiled() and the CPU supports AVX-512F and AVX-512DQ.
+void decomposeLanesAvx512(const float* matrices, int count, LaneBlock& out, bool wantU);
 
 }  // namespace batch_detail
 

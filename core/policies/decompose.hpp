@@ -29,9 +29,9 @@ template <class Scalar> bool hasNonUniformScale(const Mat4<Scalar>& world);
 /// that fails to decompose (status not_finite) is kept as is.
 /// Evaluation order: level by level (all nodes of depth 0, then depth 1, ...; a node depends only on
 /// its parent, one level up), and the products of one level that need decomposing go through
-/// rebuildShearFreeBatch together, so float hierarchies use the AVX2 kernel when it is available.
+/// rebuildShearFreeBatch together, so float hierarchies use the widest SIMD kernel available (AVX-512, AVX2).
 /// With BatchKernel::scalar (and always for double) every node is bit-identical to the front-to-back
-/// per-node loop recomposeShearFree(affineDecompose(parentWorld * local)); with the AVX2 kernel each
+/// per-node loop recomposeShearFree(affineDecompose(parentWorld * local)); with a SIMD kernel each
 /// rebuilt node differs from that, given the same parent world, only by the kernel's rounding
 /// (batch.hpp; near-ties of the snuggle are decided by the scalar path).
 /// hasNonUniformScale is evaluated once per parent, not once per child.
@@ -39,7 +39,7 @@ template <class Scalar> bool hasNonUniformScale(const Mat4<Scalar>& world);
 template <class Scalar> class DecomposePolicy final : public InheritancePolicy<Scalar> {
  public:
   static constexpr std::string_view kName = "decompose";
-  /// kernel: how each level's batch is decomposed (see batch.hpp); automatic picks AVX2 when available.
+  /// kernel: how each level's batch is decomposed (see batch.hpp); automatic picks the widest available (avx512, avx2, scalar).
   explicit DecomposePolicy(BatchKernel kernel = BatchKernel::automatic) : batch_{kernel} {}
   std::string_view name() const override { return kName; }
   void evaluateInto(const HierarchyT<Scalar>& h, std::span<Mat4<Scalar>> world) override;

@@ -343,7 +343,8 @@ template <class Scalar> std::vector<Method<Scalar>> makeMethods(const DataSet<Sc
   auto batchOut = std::make_shared<BatchDecomposition<Scalar>>();
   auto rebuiltOut = std::make_shared<std::vector<Mat4<Scalar>>>(n);
   std::vector<BatchKernel> kernels{BatchKernel::scalar};
-  if (std::is_same_v<Scalar, float> && batchKernelAvailable(BatchKernel::avx2)) kernels.push_back(BatchKernel::avx2);
+  for (BatchKernel simd : {BatchKernel::avx2, BatchKernel::avx512})
+    if (std::is_same_v<Scalar, float> && batchKernelAvailable(simd)) kernels.push_back(simd);
   for (BatchKernel kernel : kernels) {
     const BatchOptions opts{kernel};
     const std::string k(toString(kernel));
@@ -559,7 +560,7 @@ void runHierarchy(const Options& options, std::vector<Row>& rows) {
         std::printf(" %11.2fM", addRow(name, t, "skewlab::makePolicy") / 1e6);
       }
       // The decompose policy with the scalar batch kernel: the per-node affineDecompose path, the
-      // reference the (automatic, AVX2) policy above is compared against.
+      // reference the (automatic: AVX-512 or AVX2) policy above is compared against.
       DecomposePolicy<float> scalarDecompose(BatchKernel::scalar);
       const double ts = timeIt([&] { scalarDecompose.evaluateInto(h, world); });
       for (std::size_t i = 0; i < n; ++i)
@@ -673,10 +674,14 @@ int main(int argc, char** argv) {
   const std::string cpu = cpuModel();
   std::printf("skewlab_bench: CPU \"%s\", %zu regular + %zu near-singular items, %d repetitions (median)\n", cpu.c_str(),
               options.items, options.items / 4, options.reps);
-  std::printf("batch kernel: %s\n", std::string(skewlab::toString(skewlab::batchKernelAvailable(skewlab::BatchKernel::avx2)
-                                                                      ? skewlab::BatchKernel::avx2
-                                                                      : skewlab::BatchKernel::scalar))
-                                        .c_str());
+  {
+    skewlab::BatchDecomposition<float> probe;
+    const skewlab::BatchReport r = skewlab::affineDecomposeBatch<float>({}, probe);  // resolves automatic
+    std::printf("batch kernel (automatic, used by the decompose policy): %s; avx2 %s, avx512 %s\n",
+                std::string(skewlab::toString(r.kernel)).c_str(),
+                skewlab::batchKernelAvailable(skewlab::BatchKernel::avx2) ? "available" : "unavailable",
+                skewlab::batchKernelAvailable(skewlab::BatchKernel::avx512) ? "available" : "unavailable");
+  }
   std::vector<Row> rows;
   std::shared_ptr<DataSet<float>> microFloat;
   std::shared_ptr<DataSet<double>> microDouble;

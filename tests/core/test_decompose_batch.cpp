@@ -98,10 +98,32 @@ TEST_CASE("batch kernel names and availability") {
   CHECK(std::string(toString(BatchKernel::automatic)) == "automatic");
   CHECK(std::string(toString(BatchKernel::scalar)) == "scalar");
   CHECK(std::string(toString(BatchKernel::avx2)) == "avx2");
+  CHECK(std::string(toString(BatchKernel::avx512)) == "avx512");
   CHECK(batchKernelAvailable(BatchKernel::scalar));
   CHECK(batchKernelAvailable(BatchKernel::automatic));
-  MESSAGE("avx2 batch kernel available: " << batchKernelAvailable(BatchKernel::avx2));
+  // AVX-512F implies AVX2 on every CPU that has it; the avx512 kernel is only offered beside avx2.
+  if (batchKernelAvailable(BatchKernel::avx512)) CHECK(batchKernelAvailable(BatchKernel::avx2));
+  // automatic resolves to the widest available kernel; an unavailable request falls back.
+  BatchDecomposition<float> none;
+  const BatchKernel widest = batchKernelAvailable(BatchKernel::avx512) ? BatchKernel::avx512
+                             : batchKernelAvailable(BatchKernel::avx2) ? BatchKernel::avx2
+                                                                       : BatchKernel::scalar;
+  CHECK((affineDecomposeBatch<float>({}, none).kernel == widest));
+  CHECK((affineDecomposeBatch<float>({}, none, {BatchKernel::avx512}).kernel == widest));
+  MESSAGE("batch kernels available: avx2 " << batchKernelAvailable(BatchKernel::avx2) << ", avx512 "
+                                           << batchKernelAvailable(BatchKernel::avx512));
 }
+
+namespace {
+// The SIMD kernels this machine can run, each tested against the scalar path on its own.
+std::vector<BatchKernel> simdKernelsHere() {
+  std::vector<BatchKernel> out;
+  for (BatchKernel k : {BatchKernel::avx2, BatchKernel::avx512})
+    if (batchKernelAvailable(k)) out.push_back(k);
+    else MESSAGE(std::string(toString(k)) << " kernel not available on this build/CPU: skipped");
+  return out;
+}
+}  // namespace
 
 TEST_CASE_TEMPLATE("batch, scalar kernel: bit-identical to affineDecompose and recomposeShearFree", Scalar, float, double) {
   const std::vector<Mat4<Scalar>> in = testMatrices<Scalar>(sizeof(Scalar) == 4 ? 7001u : 7002u, 2000, 500);
@@ -134,11 +156,9 @@ TEST_CASE("batch, double: automatic runs the scalar kernel (double is not vector
   CHECK(report.scalarItems == in.size());
 }
 
-TEST_CASE("batch, AVX2 kernel: agrees with the scalar path on random, near-singular, mirrored and degenerate lanes") {
-  if (!batchKernelAvailable(BatchKernel::avx2)) {
-    MESSAGE("AVX2 kernel not available on this build/CPU: skipped");
-    return;
-  }
+TEST_CASE("batch, SIMD kernels (AVX2, AVX-512): agree with the scalar path on random, near-singular, mirrored and degenerate lanes") {
+  for (const BatchKernel kernel : simdKernelsHere()) {
+  CAPTURE(std::string(toString(kernel)));
   constexpr double eps = double(std::numeric_limits<float>::epsilon());
   // Tolerances (float, in eps units), for lanes whose scalar snuggle choice is not a near-tie:
   // Both paths run scaled Newton to the same stopping test (step <= 64 eps), so each returns the
@@ -152,17 +172,17 @@ TEST_CASE("batch, AVX2 kernel: agrees with the scalar path on random, near-singu
   constexpr double kQ = 32, kRebuild = 32, kU = 32, kK = 16;
   const std::vector<Mat4<float>> in = testMatrices<float>(7004u, 40000, 10000);
   BatchDecomposition<float> vec;
-  BatchOptions avx2;
-  avx2.kernel = BatchKernel::avx2;
-  const BatchReport report = affineDecomposeBatch<float>(in, vec, avx2);
-  CHECK((report.kernel == BatchKernel::avx2));
+  BatchOptions options;  // the kernel under test
+  options.kernel = kernel;
+  const BatchReport report = affineDecomposeBatch<float>(in, vec, options);
+  CHECK((report.kernel == kernel));
   CHECK(report.vectorItems + report.scalarItems == in.size());
   std::vector<Mat4<float>> rebuilt(in.size());
-  const BatchReport rebuildReport = rebuildShearFreeBatch<float>(in, rebuilt, avx2);
+  const BatchReport rebuildReport = rebuildShearFreeBatch<float>(in, rebuilt, options);
   CHECK(rebuildReport.vectorItems == report.vectorItems);
   // In place gives the same as out of place.
   std::vector<Mat4<float>> inPlace = in;
-  rebuildShearFreeBatch<float>(std::span<const Mat4<float>>(inPlace), std::span<Mat4<float>>(inPlace), avx2);
+  rebuildShearFreeBatch<float>(std::span<const Mat4<float>>(inPlace), std::span<Mat4<float>>(inPlace), options);
   CHECK(std::memcmp(inPlace.data(), rebuilt.data(), rebuilt.size() * sizeof(Mat4<float>)) == 0);
 
   double worstQ = 0, worstRebuild = 0, worstU = 0, worstK = 0;
@@ -213,30 +233,61 @@ TEST_CASE("batch, AVX2 kernel: agrees with the scalar path on random, near-singu
   CHECK(signMismatch == 0);
   CHECK(degenerateNotScalar == 0);
   CHECK(ties <= static_cast<int>(in.size() / 200));  // near-ties are rare (measured: see message)
-  MESSAGE("avx2 vs scalar over " << in.size() << " items (" << report.vectorItems << " vector, " << report.scalarItems
+  MESSAGE(std::string(toString(kernel)) << " vs scalar over " << in.size() << " items (" << report.vectorItems << " vector, " << report.scalarItems
                                  << " scalar lanes; " << compared << " compared, " << ties
                                  << " snuggle near-ties skipped): worst |dQ|/(eps kappa_p) " << worstQ
                                  << ", |d rebuilt|/(eps (kappa_p+1) |X|) " << worstRebuild << ", |dk|/(eps |X|) "
                                  << worstK << ", |dU|/(eps |X|/gap) " << worstU << "; max Newton steps "
                                  << report.maxPolarIterations << ", max Jacobi sweeps " << report.maxJacobiSweeps);
+  }
 }
 
-TEST_CASE("batch, AVX2 kernel: every batch length 0..20 (tails) matches item-by-item results") {
-  if (!batchKernelAvailable(BatchKernel::avx2)) return;
-  const std::vector<Mat4<float>> all = testMatrices<float>(7005u, 20, 0);
-  BatchOptions avx2;
-  avx2.kernel = BatchKernel::avx2;
-  for (std::size_t n = 0; n <= 20; ++n) {
+TEST_CASE("batch, SIMD kernels: every batch length 0..70 (tails, one and two full steps) matches item-by-item results") {
+  const std::vector<Mat4<float>> all = testMatrices<float>(7005u, 70, 0);
+  for (const BatchKernel kernel : simdKernelsHere()) {
+  CAPTURE(std::string(toString(kernel)));
+  BatchOptions options;  // the kernel under test
+  options.kernel = kernel;
+  for (std::size_t n = 0; n <= 70; ++n) {
     const std::span<const Mat4<float>> in(all.data(), n);
     std::vector<Mat4<float>> out(n);
-    const BatchReport r = rebuildShearFreeBatch<float>(in, out, avx2);
+    const BatchReport r = rebuildShearFreeBatch<float>(in, out, options);
     CHECK(r.items == n);
     for (std::size_t i = 0; i < n; ++i) {
       // Item i decomposed alone (a batch of one) must equal item i decomposed inside the batch:
       // lanes never influence each other.
       Mat4<float> single;
-      rebuildShearFreeBatch<float>(std::span<const Mat4<float>>(&all[i], 1), std::span<Mat4<float>>(&single, 1), avx2);
+      rebuildShearFreeBatch<float>(std::span<const Mat4<float>>(&all[i], 1), std::span<Mat4<float>>(&single, 1), options);
       CHECK(sameBitsObj(single, out[i]));
     }
   }
+}
+}
+
+TEST_CASE("batch, SIMD kernels: AVX2 and AVX-512 give bit-identical results (one kernel source, different lane counts)") {
+  if (!batchKernelAvailable(BatchKernel::avx2) || !batchKernelAvailable(BatchKernel::avx512)) {
+    MESSAGE("needs both the avx2 and the avx512 kernel: skipped");
+    return;
+  }
+  // Both are batch_kernel.inl: per lane the same operations in the same order (FMA, IEEE division and
+  // square root), and lanes never interact, so there is no rounding difference to allow for.
+  const std::vector<Mat4<float>> in = testMatrices<float>(7006u, 20000, 5000);
+  BatchDecomposition<float> a, b;
+  const BatchReport ra = affineDecomposeBatch<float>(in, a, {BatchKernel::avx2});
+  const BatchReport rb = affineDecomposeBatch<float>(in, b, {BatchKernel::avx512});
+  CHECK((ra.kernel == BatchKernel::avx2));
+  CHECK((rb.kernel == BatchKernel::avx512));
+  CHECK(ra.vectorItems == rb.vectorItems);
+  CHECK(ra.maxPolarIterations == rb.maxPolarIterations);
+  CHECK(ra.maxJacobiSweeps == rb.maxJacobiSweeps);
+  int differ = 0;
+  for (std::size_t i = 0; i < in.size(); ++i)
+    if (!sameBitsObj(a.R[i], b.R[i]) || !sameBitsObj(a.U[i], b.U[i]) || !sameBitsObj(a.k[i], b.k[i]) || a.f[i] != b.f[i] ||
+        a.status[i] != b.status[i])
+      ++differ;
+  CHECK(differ == 0);
+  std::vector<Mat4<float>> qa(in.size()), qb(in.size());
+  rebuildShearFreeBatch<float>(in, qa, {BatchKernel::avx2});
+  rebuildShearFreeBatch<float>(in, qb, {BatchKernel::avx512});
+  CHECK(std::memcmp(qa.data(), qb.data(), qa.size() * sizeof(Mat4<float>)) == 0);
 }

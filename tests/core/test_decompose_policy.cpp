@@ -263,7 +263,7 @@ TEST_CASE_TEMPLATE("decompose policy, scalar kernel: bit-identical to the per-no
   }
 }
 
-TEST_CASE("decompose policy, automatic (AVX2) kernel: each node within the batch tolerance of the scalar rebuild") {
+TEST_CASE("decompose policy, automatic (SIMD) kernel: each node within the batch tolerance of the scalar rebuild") {
   // Given the policy's own parent world, node i must be recomposeShearFree(affineDecompose(parent *
   // local)) up to the batch kernel's stated bound (test_decompose_batch.cpp): ||d rebuilt||_F <=
   // 32 eps (kappa_p + 1) ||X||_F, kappa_p = s1 / (s2 + s3); nodes under uniform parents are the plain

@@ -1,0 +1,130 @@
+// The AVX-512 kernel of the batched affine decomposition: 16 float matrices per step, one per 32-bit
+// lane of a 512-bit register, structure of arrays in registers. This file is the AVX-512 SIMD layer
+// (AVX-512F for the arithmetic, AVX-512DQ to turn comparison masks into lane masks and back); the
+// kernel itself (phases, stopping tests, snuggle) is batch_kernel.inl, shared with batch_avx2.cpp,
+// so both kernels decide every lane the same way and differ only by lane count.
+// What it does NOT do: touch glm or any inline function shared with other translation units (only
+// file-local functions are compiled for AVX-512); choose the kernel at run time (batch.cpp does);
+// use mask registers as such (masks are lane vectors, as in the AVX2 layer, so that the kernel
+// source is one; the conversions cost a few instructions per comparison).
+#include "batch.hpp"
+
+#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
+#define SKEWLAB_HAVE_AVX512_KERNEL 1
+#include <immintrin.h>
+#else
+#define SKEWLAB_HAVE_AVX512_KERNEL 0
+#endif
+
+#include <cfloat>
+
+#if defined(__GNUC__) && !defined(__clang__)
+// GCC 12's avx512fintrin.h builds its "undefined" vectors as `__m512 __Y = __Y;`, which -Wuninitialized
+// reports at every inlined use (GCC bug 105593, fixed in 12.3 / 13); nothing here reads such a value.
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
+namespace skewlab::batch_detail {
+
+#if SKEWLAB_HAVE_AVX512_KERNEL
+
+bool avx512KernelCompiled() { return true; }
+
+// Every function below is compiled for AVX-512F+DQ (and FMA) through these attributes (no -mavx512f
+// on the file, so nothing else in it, and nothing it includes, is).
+#define SKEWLAB_SIMD __attribute__((target("avx512f,avx512dq,fma"), always_inline)) static inline
+#define SKEWLAB_SIMD_KERNEL __attribute__((target("avx512f,avx512dq,fma")))
+
+namespace {
+
+constexpr int kKernelLanes = kAvx512Lanes;
+constexpr int kRegs = kKernelLanes / 16;
+static_assert(kKernelLanes % 16 == 0 && kKernelLanes <= kMaxLanes);
+
+struct V {
+  __m512 r[kRegs];
+};
+
+#define SKEWLAB_LANEWISE(expr)                     \
+  V out;                                           \
+  for (int i = 0; i < kRegs; ++i) out.r[i] = expr; \
+  return out
+
+SKEWLAB_SIMD __m512 laneMask(__mmask16 k) { return _mm512_castsi512_ps(_mm512_movm_epi32(k)); }
+SKEWLAB_SIMD __mmask16 bitMask(__m512 m) { return _mm512_movepi32_mask(_mm512_castps_si512(m)); }
+
+SKEWLAB_SIMD V splat(float x) { SKEWLAB_LANEWISE(_mm512_set1_ps(x)); }
+SKEWLAB_SIMD V zero() { SKEWLAB_LANEWISE(_mm512_setzero_ps()); }
+SKEWLAB_SIMD V allOnes() { SKEWLAB_LANEWISE(_mm512_castsi512_ps(_mm512_set1_epi32(-1))); }
+SKEWLAB_SIMD V operator+(V a, V b) { SKEWLAB_LANEWISE(_mm512_add_ps(a.r[i], b.r[i])); }
+SKEWLAB_SIMD V operator-(V a, V b) { SKEWLAB_LANEWISE(_mm512_sub_ps(a.r[i], b.r[i])); }
+SKEWLAB_SIMD V operator*(V a, V b) { SKEWLAB_LANEWISE(_mm512_mul_ps(a.r[i], b.r[i])); }
+SKEWLAB_SIMD V operator/(V a, V b) { SKEWLAB_LANEWISE(_mm512_div_ps(a.r[i], b.r[i])); }
+SKEWLAB_SIMD V operator&(V a, V b) { SKEWLAB_LANEWISE(_mm512_and_ps(a.r[i], b.r[i])); }
+SKEWLAB_SIMD V operator|(V a, V b) { SKEWLAB_LANEWISE(_mm512_or_ps(a.r[i], b.r[i])); }
+SKEWLAB_SIMD V andNot(V mask, V b) { SKEWLAB_LANEWISE(_mm512_andnot_ps(mask.r[i], b.r[i])); }  // ~mask & b
+SKEWLAB_SIMD V fmadd(V a, V b, V c) { SKEWLAB_LANEWISE(_mm512_fmadd_ps(a.r[i], b.r[i], c.r[i])); }  // a b + c
+SKEWLAB_SIMD V fmsub(V a, V b, V c) { SKEWLAB_LANEWISE(_mm512_fmsub_ps(a.r[i], b.r[i], c.r[i])); }  // a b - c
+SKEWLAB_SIMD V sqrt(V a) { SKEWLAB_LANEWISE(_mm512_sqrt_ps(a.r[i])); }
+SKEWLAB_SIMD V maxV(V a, V b) { SKEWLAB_LANEWISE(_mm512_max_ps(a.r[i], b.r[i])); }
+SKEWLAB_SIMD V absV(V a) { SKEWLAB_LANEWISE(_mm512_andnot_ps(_mm512_set1_ps(-0.0f), a.r[i])); }
+SKEWLAB_SIMD V select(V mask, V ifTrue, V ifFalse) { SKEWLAB_LANEWISE(_mm512_mask_blend_ps(bitMask(mask.r[i]), ifFalse.r[i], ifTrue.r[i])); }
+SKEWLAB_SIMD V lessEq(V a, V b) { SKEWLAB_LANEWISE(laneMask(_mm512_cmp_ps_mask(a.r[i], b.r[i], _CMP_LE_OQ))); }
+SKEWLAB_SIMD V greater(V a, V b) { SKEWLAB_LANEWISE(laneMask(_mm512_cmp_ps_mask(a.r[i], b.r[i], _CMP_GT_OQ))); }
+SKEWLAB_SIMD V greaterEq(V a, V b) { SKEWLAB_LANEWISE(laneMask(_mm512_cmp_ps_mask(a.r[i], b.r[i], _CMP_GE_OQ))); }
+SKEWLAB_SIMD V less(V a, V b) { SKEWLAB_LANEWISE(laneMask(_mm512_cmp_ps_mask(a.r[i], b.r[i], _CMP_LT_OQ))); }
+SKEWLAB_SIMD V equal(V a, V b) { SKEWLAB_LANEWISE(laneMask(_mm512_cmp_ps_mask(a.r[i], b.r[i], _CMP_EQ_OQ))); }
+SKEWLAB_SIMD V signBit(V a) { SKEWLAB_LANEWISE(_mm512_and_ps(_mm512_set1_ps(-0.0f), a.r[i])); }
+SKEWLAB_SIMD unsigned laneBits(V m) {
+  unsigned bits = 0;
+  for (int i = 0; i < kRegs; ++i) bits |= static_cast<unsigned>(bitMask(m.r[i])) << (16 * i);
+  return bits;
+}
+SKEWLAB_SIMD bool anyLane(V m) { return laneBits(m) != 0; }
+SKEWLAB_SIMD V load(const float* p) { SKEWLAB_LANEWISE(_mm512_load_ps(p + 16 * i)); }
+SKEWLAB_SIMD void store(float* p, V v) {
+  for (int i = 0; i < kRegs; ++i) _mm512_store_ps(p + 16 * i, v.r[i]);
+}
+SKEWLAB_SIMD void storeInt(int* p, V v) {
+  for (int i = 0; i < kRegs; ++i) _mm512_storeu_si512(p + 16 * i, _mm512_cvtps_epi32(v.r[i]));
+}
+
+// 2^-e and 2^e for the frexp exponent e of x (x = m 2^e, m in [0.5, 1)), for normal positive x whose
+// exponent field E satisfies 1 <= E <= 252 (so that both powers are normal floats): e = E - 126.
+SKEWLAB_SIMD void powersOfTwo(V x, V& down, V& up, V& valid) {
+  for (int i = 0; i < kRegs; ++i) {
+    const __m512i biased = _mm512_srli_epi32(_mm512_castps_si512(x.r[i]), 23);  // x >= 0: no sign bit
+    valid.r[i] = laneMask(_mm512_cmpgt_epi32_mask(biased, _mm512_setzero_si512()) &
+                          _mm512_cmpgt_epi32_mask(_mm512_set1_epi32(253), biased));
+    // 2^-e has exponent field 127 - e = 253 - E; 2^e has 127 + e = E + 1.
+    down.r[i] = _mm512_castsi512_ps(_mm512_slli_epi32(_mm512_sub_epi32(_mm512_set1_epi32(253), biased), 23));
+    up.r[i] = _mm512_castsi512_ps(_mm512_slli_epi32(_mm512_add_epi32(biased, _mm512_set1_epi32(1)), 23));
+  }
+}
+
+// Whether all 16 floats of a 4x4 are finite: x - x is 0 for finite x and NaN for NaN or +-inf.
+SKEWLAB_SIMD bool matrixFinite(const float* m) {
+  const __m512 v = _mm512_loadu_ps(m);
+  return _mm512_cmp_ps_mask(_mm512_sub_ps(v, v), _mm512_setzero_ps(), _CMP_NEQ_UQ) == 0;
+}
+
+#include "batch_kernel.inl"
+
+}  // namespace
+
+void decomposeLanesAvx512(const float* matrices, int count, LaneBlock& out, bool wantU) {
+  if (wantU)
+    kernel<true>(matrices, count, out);
+  else
+    kernel<false>(matrices, count, out);
+}
+
+#else  // no AVX-512 kernel on this target
+
+bool avx512KernelCompiled() { return false; }
+void decomposeLanesAvx512(const float*, int count, LaneBlock& out, bool) { out.scalarLanes = ~0u >> (32 - count); }
+
+#endif
+
+}  // namespace skewlab::batch_detail
