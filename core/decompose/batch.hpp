@@ -1,7 +1,8 @@
 #pragma once
-// Batched affine decomposition: many float matrices at once, 16 per step with AVX-512 or 8 per step
-// with AVX2+FMA (chosen at run time from what the CPU has), otherwise item by item through the
-// scalar affineDecompose. Both SIMD kernels are one source (batch_kernel.inl). Two entry points:
+// Batched affine decomposition: many float matrices at once, 32 per step with AVX-512 (two 16-lane
+// registers) or 8 per step with AVX2+FMA (chosen at run time from what the CPU has), otherwise item
+// by item through the scalar affineDecompose. Both SIMD kernels are one source (batch_kernel.inl),
+// so they give bit-identical results. Two entry points:
 //   * affineDecomposeBatch   -> BatchDecomposition (per-field arrays: t, R, U, k, f, status);
 //   * rebuildShearFreeBatch  -> the shear-free matrices T R diag(f k), what the "decompose"
 //                               hierarchy policy needs (see recomposeShearFree).
@@ -17,6 +18,8 @@
 // affineDecompose, so those items are bit-identical to it. Every other lane runs the same phases
 // with the same stopping tests in a different operation order, so it differs from the scalar
 // result only by rounding: see tests/core/test_decompose_batch.cpp for the stated tolerance.
+// (AVX2's 8 lanes are one register: two side by side spilled with 16 ymm registers; AVX-512 has 32
+// zmm registers, and two side by side overlap the dependent division and square-root chains.)
 #include "affine.hpp"
 
 #include <cstddef>
@@ -128,7 +131,7 @@ bool avx512KernelCompiled();
 /// Precondition: avx2KernelCompiled() and the CPU supports AVX2 and FMA.
 void decomposeLanesAvx2(const float* matrices, int count, LaneBlock& out, bool wantU);
 
-/// The same kernel (batch_kernel.inl) for 1..kAvx512Lanes matrices with AVX-512F+DQ.
+/// The same kernel (batch_kernel.inl), for 1..kAvx512Lanes matrices, with AVX-512F+DQ.
 /// Precondition: avx512KernelCompiled() and the CPU supports AVX-512F and AVX-512DQ.
 void decomposeLanesAvx512(const float* matrices, int count, LaneBlock& out, bool wantU);
 

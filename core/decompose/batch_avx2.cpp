@@ -30,8 +30,9 @@ bool avx2KernelCompiled() { return true; }
 
 namespace {
 
-// One 8-lane register per value. (Two registers side by side, 16 lanes, to overlap the chains of
-// dependent divisions and square roots, measured slower: the doubled working set spilled.)
+// One 8-lane register per value. Two side by side (16 lanes, to overlap the chains of dependent
+// divisions and square roots, as the AVX-512 layer does) measured slower: 89.2 against 65.7 ns per
+// rebuilt matrix in one run; the doubled working set does not fit in 16 ymm registers and spills.
 constexpr int kKernelLanes = kAvx2Lanes;
 constexpr int kRegs = kKernelLanes / 8;
 static_assert(kKernelLanes % 8 == 0 && kKernelLanes <= kMaxLanes);

@@ -39,6 +39,9 @@ bool avx512KernelCompiled() { return true; }
 namespace {
 
 constexpr int kKernelLanes = kAvx512Lanes;
+// Two 16-lane registers per value, processed side by side: every phase is a chain of dependent
+// divisions and square roots, and two independent chains keep the FP units busy (32 lanes measured
+// 30.9 ns per rebuilt matrix against 41.7 for one register, same run).
 constexpr int kRegs = kKernelLanes / 16;
 static_assert(kKernelLanes % 16 == 0 && kKernelLanes <= kMaxLanes);
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <initializer_list>
+#include <limits>
 
 namespace skewlab {
 
@@ -21,9 +22,14 @@ template <class Scalar> void givensZero(Mat3<Scalar>& a, Mat3<Scalar>& w, int i,
   // rows i and j (A - QR = 4e-11 ||A||; found by skewlab_fuzz_decompose). The angle may be rough
   // then, which is harmless: the entry set to 0 below is itself ~1e-318.
   Scalar c = x / r, s = y / r;
-  const Scalar n = std::hypot(c, s);
-  c /= n;
-  s /= n;
+  // Only then: with r >= min / eps the larger of x, y is normal, and whatever a subnormal partner
+  // lacks moves c or s by <= denorm_min / r, far below eps (renormalising always cost 3 extra hypot
+  // per QR step: spectral_qr measured 655 ns per matrix in float with it, 538 with this test).
+  if (r < std::numeric_limits<Scalar>::min() / std::numeric_limits<Scalar>::epsilon()) {
+    const Scalar n = std::hypot(c, s);
+    c /= n;
+    s /= n;
+  }
   for (Mat3<Scalar>* m : {&a, &w})
     for (int k = 0; k < 3; ++k) {
       const Scalar mi = (*m)[k][i], mj = (*m)[k][j];

@@ -310,3 +310,17 @@ TEST_CASE("decompose policy, automatic (SIMD) kernel: each node within the batch
   CHECK(far == 0);
   CHECK(ties <= rebuilt / 200);
 }
+
+TEST_CASE("decompose policy: the AVX2 and AVX-512 kernels give bit-identical worlds") {
+  if (!batchKernelAvailable(BatchKernel::avx2) || !batchKernelAvailable(BatchKernel::avx512)) {
+    MESSAGE("needs both the avx2 and the avx512 kernel: skipped");
+    return;
+  }
+  // One kernel source (batch_kernel.inl), lanes independent: the level batches may be split into
+  // steps of 8 or 32, but every node must come out the same, down every chain.
+  const HierarchyT<float> h = randomForest<float>(22u, 30000);
+  const std::vector<Mat4<float>> a = DecomposePolicy<float>(BatchKernel::avx2).evaluate(h).world;
+  const std::vector<Mat4<float>> b = DecomposePolicy<float>(BatchKernel::avx512).evaluate(h).world;
+  REQUIRE(a.size() == b.size());
+  CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof a[0]) == 0);
+}

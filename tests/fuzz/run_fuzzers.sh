@@ -50,7 +50,16 @@ run_one() {
   stats="$(grep -E '^(stat::number_of_executed_units|stat::average_exec_per_sec|stat::peak_rss_mb)' "$work/log.txt" | tr '\n' ' ')"
   local files
   files="$(find "$work/corpus" -type f | wc -l)"
-  if [ "$rc" -ne 0 ] || ls "$work/artifacts/"* >/dev/null 2>&1; then
+  # slow-unit-* files are libFuzzer's notes about inputs that took >= 10 s once, not failures (a real
+  # hang is a timeout-* with a non-zero exit). On this shared 2-core machine they come from a starved
+  # nice-19 process: the one reported on 2026-12-15 (12 s) reruns in 0.18 s. Listed, not failed.
+  local slow
+  slow="$(find "$work/artifacts" -name 'slow-unit-*' | wc -l)"
+  if [ "$slow" -gt 0 ]; then
+    echo "$t: note: $slow slow-unit report(s) in $work/artifacts (rerun them to check)" >&2
+    touch "$scratch/.keep"
+  fi
+  if [ "$rc" -ne 0 ] || find "$work/artifacts" -type f ! -name 'slow-unit-*' | grep -q .; then
     echo "$t: FAILED (exit $rc) after ${seconds}s; corpus $files files; $stats" >&2
     grep -E 'ERROR|SUMMARY|Test unit written|runtime error' "$work/log.txt" | head -n 20 >&2
     echo "$t: log $work/log.txt, reproducers in $work/artifacts/" >&2
@@ -78,5 +87,9 @@ if [ "$failed" -ne 0 ]; then
   echo "fuzzing found a problem; scratch dir kept: $scratch" >&2
   exit 1
 fi
-[ -z "${FUZZ_SCRATCH:-}" ] && rm -rf "$scratch"
+if [ -e "$scratch/.keep" ]; then
+  echo "scratch dir kept for the slow-unit reports: $scratch" >&2
+elif [ -z "${FUZZ_SCRATCH:-}" ]; then
+  rm -rf "$scratch"
+fi
 exit 0
