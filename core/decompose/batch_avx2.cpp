@@ -73,7 +73,6 @@ SKEWLAB_SIMD unsigned laneBits(V m) {
   for (int i = 0; i < kRegs; ++i) bits |= static_cast<unsigned>(_mm256_movemask_ps(m.r[i])) << (8 * i);
   return bits;
 }
-SKEWLAB_SIMD bool anyLane(V m) { return laneBits(m) != 0; }
 SKEWLAB_SIMD V load(const float* p) { SKEWLAB_LANEWISE(_mm256_load_ps(p + 8 * i)); }
 SKEWLAB_SIMD void store(float* p, V v) {
   for (int i = 0; i < kRegs; ++i) _mm256_store_ps(p + 8 * i, v.r[i]);
@@ -107,12 +106,7 @@ SKEWLAB_SIMD bool matrixFinite(const float* m) {
 
 }  // namespace
 
-void decomposeLanesAvx2(const float* matrices, int count, LaneBlock& out, bool wantU) {
-  if (wantU)
-    kernel<true>(matrices, count, out);
-  else
-    kernel<false>(matrices, count, out);
-}
+void decomposeLanesAvx2(const float* matrices, int count, LaneBlock& out, bool wantU) { runKernel(matrices, count, out, wantU); }
 
 #else  // no AVX2 kernel on this target
 

@@ -84,7 +84,6 @@ SKEWLAB_SIMD unsigned laneBits(V m) {
   for (int i = 0; i < kRegs; ++i) bits |= static_cast<unsigned>(bitMask(m.r[i])) << (16 * i);
   return bits;
 }
-SKEWLAB_SIMD bool anyLane(V m) { return laneBits(m) != 0; }
 SKEWLAB_SIMD V load(const float* p) { SKEWLAB_LANEWISE(_mm512_load_ps(p + 16 * i)); }
 SKEWLAB_SIMD void store(float* p, V v) {
   for (int i = 0; i < kRegs; ++i) _mm512_store_ps(p + 16 * i, v.r[i]);
@@ -116,12 +115,7 @@ SKEWLAB_SIMD bool matrixFinite(const float* m) {
 
 }  // namespace
 
-void decomposeLanesAvx512(const float* matrices, int count, LaneBlock& out, bool wantU) {
-  if (wantU)
-    kernel<true>(matrices, count, out);
-  else
-    kernel<false>(matrices, count, out);
-}
+void decomposeLanesAvx512(const float* matrices, int count, LaneBlock& out, bool wantU) { runKernel(matrices, count, out, wantU); }
 
 #else  // no AVX-512 kernel on this target
 

@@ -1,6 +1,6 @@
 // The body of the batched affine decomposition kernel, written once against a small SIMD layer and
-// compiled once per instruction set: batch_avx2.cpp (8 lanes, __m256) and batch_avx512.cpp (16
-// lanes, __m512) each define that layer and then include this file inside their anonymous namespace.
+// compiled once per instruction set: batch_avx2.cpp (8 lanes, one __m256) and batch_avx512.cpp (32
+// lanes, two __m512) each define that layer and then include this file inside their anonymous namespace.
 // What it does NOT do: any intrinsic of its own, any I/O, or anything at namespace scope outside
 // the including file's anonymous namespace (so each ISA's copy stays private to its file).
 //
@@ -10,9 +10,11 @@
 //   SKEWLAB_SIMD_KERNEL      attribute for the kernel template itself (target ISA)
 //   struct V                 kKernelLanes floats; a mask is a V whose lanes are all-ones or zero
 //   splat zero allOnes + - * / & | andNot fmadd fmsub sqrt maxV absV select lessEq greater
-//   greaterEq less equal signBit laneBits anyLane load store storeInt   (lane-wise, as named)
+//   greaterEq less equal signBit laneBits load store storeInt   (lane-wise, as named)
 //   powersOfTwo(x, down, up, valid)  2^-e and 2^e for x's frexp exponent e (see batch_avx2.cpp)
 //   matrixFinite(m)          whether all 16 floats at m are finite
+
+SKEWLAB_SIMD bool anyLane(V m) { return laneBits(m) != 0; }
 
 // The same constants as the scalar units (see polar.hpp, spectral.hpp, snuggle.hpp), in units of eps.
 constexpr float kEps = FLT_EPSILON;
@@ -290,3 +292,10 @@ template <bool kWantU> SKEWLAB_SIMD_KERNEL void kernel(const float* matrices, in
   out.scalarLanes = ((laneBits(ok) ^ kAllLanes) | nonFinite) & ~padding;
 }
 
+// What each ISA file's decomposeLanes* entry point calls.
+void runKernel(const float* matrices, int count, LaneBlock& out, bool wantU) {
+  if (wantU)
+    kernel<true>(matrices, count, out);
+  else
+    kernel<false>(matrices, count, out);
+}

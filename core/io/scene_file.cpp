@@ -394,8 +394,9 @@ Json floatArray(const Vec3<float>& v) { return Json::array({floatNumber(v.x), fl
 Vec3<float> savedEulerDegrees(const Quat<float>& q) {
   const Vec3<double> exact = eulerXYZFromQuat(Quat<double>(q));
   const Vec3<double> deg(degrees(exact.x), degrees(exact.y), degrees(exact.z));
+  const std::array<float, 4> want = quatComponents(q);
   auto distance = [&](const Vec3<float>& candidate) {
-    const std::array<float, 4> back = quatComponents(quatFromEulerDegrees(candidate)), want = quatComponents(q);
+    const std::array<float, 4> back = quatComponents(quatFromEulerDegrees(candidate));
     float same = 0, negated = 0;
     for (int i = 0; i < 4; ++i) {
       same = std::max(same, std::abs(back[i] - want[i]));

@@ -357,6 +357,16 @@ TEST_CASE("regression (issue 7, fuzz): plain Newton on a nearly rank-1 X at scal
   CHECK(rep.violation == nullptr);
 }
 
+namespace {
+// A fuzz reproducer's affine matrix: the 12 entries of its upper 3x4, column-major, last row 0 0 0 1.
+Mat4<double> affineFromColumns(const double (&entries)[12]) {
+  Mat4<double> m(1.0);
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 3; ++r) m[c][r] = entries[c * 3 + r];
+  return m;
+}
+}  // namespace
+
 // Found by skewlab_fuzz_decompose in CI (2026-12-15): shifted QR spectral on the S of a graded X
 // (||X||_F 2.7e296, the other two singular values ~1e282, kappa_F 4.9e14). Gram-Schmidt QR called
 // the small trailing columns "dependent" (remainder <= 16 eps ||A||), substituted an arbitrary
@@ -369,9 +379,7 @@ TEST_CASE("regression (fuzz, CI): shifted QR on a graded S converges to non-nega
                               0x1.a7a79fa7a7a7ap+936,   0x1.a7a7a7a7a7a7ap+936,  0x0.0ec297a7a7a7ap-1022,
                               0x0.1210013p-1022,        0x1.a0000000003p+936,    0x1.a7a7d7a7a7a7ap+936,
                               0x0.00000007a7a7ap-1022,  0.0,                     0.0};
-  Mat4<double> m(1.0);
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 3; ++r) m[c][r] = entries[c * 3 + r];
+  const Mat4<double> m = affineFromColumns(entries);
   AffineOptions options;
   options.spectral.method = SpectralMethod::qr;
   options.snuggleReference = glm::mat3_cast(glm::normalize(Quat<double>(1, 1, 1, 1)));
@@ -399,9 +407,7 @@ TEST_CASE("regression (fuzz): unshifted QR on an S with subnormal entries recons
                               0x1.c1c1c1c1cddddp-574,  0x0.11c1c1c1c1c1cp-1022, 0x1.61c1c1c1c1cp-670,
                               0x1.c1c1c1c161616p-574,  0x1.c1c1c1cp-574,        -0x1.c1c1c1c1c1c1cp+466,
                               0x0.0002c00ddddddp-1022, 0x1.2010062p-541,        0x0.0000000ddddddp-1022};
-  Mat4<double> m(1.0);
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 3; ++r) m[c][r] = entries[c * 3 + r];
+  const Mat4<double> m = affineFromColumns(entries);
   AffineOptions options;
   options.polar.method = PolarMethod::newton;
   options.spectral.method = SpectralMethod::qr;
