@@ -1,5 +1,6 @@
-# libFuzzer targets (issue 7): built only with -DSKEWLAB_FUZZ=ON and clang: the preset fuzz
-# (CMakePresets.json: clang, RelWithDebInfo, SKEWLAB_FUZZ=ON, SKEWLAB_BUILD_APP=OFF, build/fuzz):
+# libFuzzer targets (issue 7): built only with -DSKEWLAB_FUZZ=ON and clang. Two presets turn it on:
+# asan (everything, as scripts/test.sh builds it; its CTest suite includes the fuzz test below) and
+# fuzz (only these three targets, for long exploratory runs):
 #   cmake --preset fuzz && cmake --build --preset fuzz      (the build preset builds the three targets)
 #   tests/fuzz/run_fuzzers.sh 30 build/fuzz/tests/fuzz
 # The code under test (core, and the CLI's parsing units) is compiled a second time here with
@@ -13,7 +14,7 @@ endif()
 
 set(SKEWLAB_FUZZ_SANITIZERS address,undefined)
 set(SKEWLAB_FUZZ_COMPILE_FLAGS -fsanitize=fuzzer-no-link,${SKEWLAB_FUZZ_SANITIZERS} -fno-sanitize-recover=all
-                               -fno-omit-frame-pointer -g)
+                               -fno-omit-frame-pointer)
 
 # Core (the decompose policy uses the batch kernel, so it is in too), plus the CLI's parsers.
 file(GLOB_RECURSE SKEWLAB_FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cpp)
@@ -40,5 +41,7 @@ endforeach()
 set(SKEWLAB_FUZZ_SECONDS 30 CACHE STRING "Seconds per fuzz target for the CTest fuzz test")
 add_test(NAME "fuzz: every target for ${SKEWLAB_FUZZ_SECONDS} s"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzers.sh ${SKEWLAB_FUZZ_SECONDS} ${CMAKE_CURRENT_BINARY_DIR})
+# COST: with no timing history (a fresh clone) ctest -j starts the costliest test first, so the
+# fuzzers' fixed 3 x SKEWLAB_FUZZ_SECONDS run beside the other tests instead of after them.
 set_tests_properties("fuzz: every target for ${SKEWLAB_FUZZ_SECONDS} s" PROPERTIES LABELS fuzz
-                     TIMEOUT 3600)
+                     TIMEOUT 3600 COST 100000)
