@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <utility>
 
 namespace skewlab::decompose_detail {
@@ -17,9 +18,13 @@ namespace skewlab::decompose_detail {
 // polar.hpp Phase 1 (tolerances.hpp), so the path keeps exactly what Phase 1 could not tell from 0.
 
 template <class Scalar> OneSidedJacobiSvd<Scalar> oneSidedJacobiSvd(const Mat3<Scalar>& x) {
-  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
-  const Scalar tol = Scalar(kOneSidedJacobiTolEps) * eps;
-  Mat3<Scalar> a = x, v = identity3<Scalar>();
+  // Float input is rotated in double: the squared norms and dot products of its tiny columns (down
+  // to float's subnormals) are then exact enough to test and to rotate on, instead of underflowing
+  // to noise. The stopping test keeps float's eps, so it stops where float precision ends.
+  using Work = std::conditional_t<std::is_same_v<Scalar, float>, double, Scalar>;
+  const Work tol = Work(kOneSidedJacobiTolEps) * Work(std::numeric_limits<Scalar>::epsilon());
+  const Work eps = std::numeric_limits<Work>::epsilon();
+  Mat3<Work> a(x), v = identity3<Work>();
   OneSidedJacobiSvd<Scalar> out{};
   out.converged = false;
 
@@ -29,18 +34,18 @@ template <class Scalar> OneSidedJacobiSvd<Scalar> oneSidedJacobiSvd(const Mat3<S
     ++out.sweeps;
     bool rotated = false;
     for (const auto& [p, q] : kPairs) {
-      const Scalar alpha = glm::dot(a[p], a[p]), beta = glm::dot(a[q], a[q]), gamma = glm::dot(a[p], a[q]);
+      const Work alpha = glm::dot(a[p], a[p]), beta = glm::dot(a[q], a[q]), gamma = glm::dot(a[p], a[q]);
       // sqrt of each separately: alpha * beta may underflow for a tiny column.
       if (!(std::abs(gamma) > tol * std::sqrt(alpha) * std::sqrt(beta))) continue;
       rotated = true;
-      const Scalar zeta = (beta - alpha) / (Scalar(2) * gamma);
-      const Scalar az = std::abs(zeta);
+      const Work zeta = (beta - alpha) / (Work(2) * gamma);
+      const Work az = std::abs(zeta);
       // For az >= 1/eps, 1 + az^2 rounds to az^2, so both forms give 1 / (2 az); this one cannot overflow.
-      const Scalar tAbs = az < Scalar(1) / eps ? Scalar(1) / (az + std::sqrt(Scalar(1) + az * az)) : Scalar(0.5) / az;
-      const Scalar t = zeta < Scalar(0) ? -tAbs : tAbs;
-      const Scalar c = Scalar(1) / std::sqrt(Scalar(1) + t * t);
-      const Scalar s = c * t;
-      const Vec3<Scalar> ap = a[p], aq = a[q], vp = v[p], vq = v[q];
+      const Work tAbs = az < Work(1) / eps ? Work(1) / (az + std::sqrt(Work(1) + az * az)) : Work(0.5) / az;
+      const Work t = zeta < Work(0) ? -tAbs : tAbs;
+      const Work c = Work(1) / std::sqrt(Work(1) + t * t);
+      const Work s = c * t;
+      const Vec3<Work> ap = a[p], aq = a[q], vp = v[p], vq = v[q];
       a[p] = c * ap - s * aq;
       a[q] = s * ap + c * aq;
       v[p] = c * vp - s * vq;
@@ -53,13 +58,13 @@ template <class Scalar> OneSidedJacobiSvd<Scalar> oneSidedJacobiSvd(const Mat3<S
   }
 
   // Phase 2: singular values = column norms, sorted descending (columns of A and V together).
-  std::array<Scalar, 3> norms{glm::length(a[0]), glm::length(a[1]), glm::length(a[2])};
+  std::array<Work, 3> norms{glm::length(a[0]), glm::length(a[1]), glm::length(a[2])};
   std::array<int, 3> order{0, 1, 2};
   std::stable_sort(order.begin(), order.end(), [&](int i, int j) { return norms[i] > norms[j]; });
   for (int i = 0; i < 3; ++i) {
-    out.W[i] = a[order[i]];
-    out.V[i] = v[order[i]];
-    out.sigma[i] = norms[order[i]];
+    out.W[i] = Vec3<Scalar>(a[order[i]]);
+    out.V[i] = Vec3<Scalar>(v[order[i]]);
+    out.sigma[i] = Scalar(norms[order[i]]);
   }
   return out;
 }

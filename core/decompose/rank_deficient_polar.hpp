@@ -10,7 +10,7 @@ namespace skewlab::decompose_detail {
 /// Sweep cap of oneSidedJacobiSvd. Cyclic Jacobi converges quadratically once the columns are
 /// roughly orthogonal (Wilkinson 1962; for one-sided Jacobi, Demmel & Veselic 1992, section 4): on a
 /// 3x3 that is 2-3 sweeps after 1-2 linear ones, plus one sweep that finds nothing to rotate: the
-/// seeded families of tests/core/test_rank_deficient_polar.cpp need at most 7 (float rank 1), 6 in
+/// seeded families of tests/core/test_rank_deficient_polar.cpp need at most 5 in float, 6 in
 /// double, and the test holds the cap to a 2x margin over that. 16 is a >2x margin that still
 /// bounds the cost (16 x 3 rotations) for input that somehow never passes the test; the columns are
 /// then as orthogonal as the last sweep left them, and the construction below stays valid.
@@ -46,6 +46,9 @@ template <class Scalar> struct OneSidedJacobiSvd {
 /// X^T X is never formed, so the condition number is not squared: each rotation is backward stable
 /// for the two columns it touches, W = (X + E) V with ||E||_F <= O(eps) ||X||_F, and the singular values
 /// are accurate to O(eps) sigma_1 (and relatively, for X = B D with B well conditioned).
+/// Float input is rotated in double (the stopping test stays 8 eps of float) and rounded at the end,
+///   so that the squares of its tiny columns, down to float's subnormals, neither underflow nor
+///   lose their precision: a rank-1 float X with s_2 ~ 1e-20 converges like any other.
 /// Preconditions: x finite and power-of-two normalised (largest |x_ij| in [0.5, 1)), so that squared
 ///   column norms neither overflow nor, for the columns that matter, underflow.
 /// Degenerate input: a zero column gets sigma = 0 and is never rotated; X == 0 gives V = I, W = 0.
