@@ -5,11 +5,14 @@
 #include "decompose/affine.hpp"
 #include "decompose/batch.hpp"
 #include "decompose/qr.hpp"
+#include "decompose/tolerances.hpp"
 
 #include <doctest/doctest.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 #include <set>
 #include <string>
 
@@ -268,6 +271,72 @@ TEST_CASE_TEMPLATE("snuggle: closest candidate, deterministic ties, reference fr
     CHECK(r.index == i);
     CHECK(double(r.candidateAnglesRad[i]) <= 64 * double(test::eps<Scalar>()));
   }
+}
+
+namespace {
+
+// snuggle.hpp's rule, written out as the brute force it states: every candidate's trace
+// tr(D C_i) = sum_j sign_j D(j, axis_j), D = reference^T U, added in the order j = 0, 1, 2; the first
+// whose trace exceeds the best so far by more than kSnuggleTieEps eps wins; NaN never wins.
+template <class Scalar> int bruteForceSnuggleIndex(const Mat3<Scalar>& u, const Mat3<Scalar>& reference) {
+  const Mat3<Scalar> d = glm::transpose(reference) * u;
+  const Scalar tol = Scalar(decompose_detail::kSnuggleTieEps) * std::numeric_limits<Scalar>::epsilon();
+  int best = 0;
+  Scalar bestTrace = std::numeric_limits<Scalar>::quiet_NaN();
+  for (int i = 0; i < kSnuggleCandidateCount; ++i) {
+    const SnuggleCandidateTerms& t = kSnuggleCandidates[static_cast<std::size_t>(i)];
+    const Scalar trace = (Scalar(t.sign[0]) * d[t.axis[0]][0] + Scalar(t.sign[1]) * d[t.axis[1]][1]) +
+                         Scalar(t.sign[2]) * d[t.axis[2]][2];
+    if (std::isnan(trace)) continue;
+    if (std::isnan(bestTrace) || trace > bestTrace + tol) {
+      best = i;
+      bestTrace = trace;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE_TEMPLATE("snuggle: picks what the stated rule over all 24 traces picks, on property data and on ties", Scalar, float, double) {
+  const double eps = double(std::numeric_limits<Scalar>::epsilon());
+  Random rnd(sizeof(Scalar) == 4 ? 4242 : 4243);
+  int checked = 0;
+  const auto check = [&](const Mat3<Scalar>& u, const Mat3<Scalar>& reference) {
+    const SnuggleResult<Scalar> r = snuggle(u, Vec3<Scalar>(Scalar(1), Scalar(2), Scalar(3)), reference,
+                                            SnuggleAngles::chosen);
+    const int expected = bruteForceSnuggleIndex(u, reference);
+    CHECK(r.index == expected);
+    ++checked;
+  };
+  // The property tests' data: eigenvectors of random stretches (distinct, nearly repeated and
+  // exactly repeated eigenvalues), against I, a random rotation, and a candidate of U itself.
+  for (int i = 0; i < 20000; ++i) {
+    const Mat3<double> r = rnd.rotationMatrix();
+    const double k0 = rnd.logUniform(0.1, 10);
+    const double k1 = i % 5 == 0 ? k0 : (i % 5 == 1 ? k0 * (1 + 64 * eps) : rnd.logUniform(0.1, 10));
+    const Mat3<Scalar> stretch(r * diag3(k0, k1, rnd.logUniform(0.1, 10)) * glm::transpose(r));
+    const SpectralResult<Scalar> e = spectralDecompose(stretch);
+    check(e.U, Mat3<Scalar>(Scalar(1)));
+    check(e.U, Mat3<Scalar>(rnd.rotationMatrix()));
+    check(e.U, e.U * snuggleCandidate<Scalar>(rnd.integer(0, kSnuggleCandidateCount - 1)));
+  }
+  // Exact and near ties: rotations by 45, 90, 120 and 180 degrees about the axes and diagonals, and
+  // 45 degrees +- a few eps (inside and outside the tie tolerance), each relabelled by every candidate.
+  const std::array<Vec3<double>, 5> axes{Vec3<double>(1, 0, 0), Vec3<double>(0, 1, 0), Vec3<double>(0, 0, 1),
+                                         glm::normalize(Vec3<double>(1, 1, 1)), glm::normalize(Vec3<double>(1, -1, 0))};
+  for (const Vec3<double>& axis : axes)
+    for (double angle : {M_PI / 4, M_PI / 2, 2 * M_PI / 3, M_PI}) {
+      for (int ulps : {0, 1, 3, 8, 20, 64, -1, -3, -8, -20, -64}) {
+        const Mat3<Scalar> u(glm::mat3_cast(glm::angleAxis(angle * (1 + ulps * eps), axis)));
+        for (int c = 0; c < kSnuggleCandidateCount; ++c) check(u * snuggleCandidate<Scalar>(c), Mat3<Scalar>(Scalar(1)));
+      }
+    }
+  // Non-finite U: NaN traces never win, as in the brute force.
+  Mat3<Scalar> nanU(Scalar(1));
+  nanU[1][2] = std::numeric_limits<Scalar>::quiet_NaN();
+  check(nanU, Mat3<Scalar>(Scalar(1)));
+  MESSAGE(checked << " snuggle choices equal to the brute force");
 }
 
 TEST_CASE_TEMPLATE("polarDecompose: iteration counts plain vs scaled (measured) and iterates", Scalar, float, double) {
