@@ -498,9 +498,14 @@ void runDecompositions(const DataSet<Scalar>& data, int reps, const std::string&
   std::erase_if(ms, [&](const Method<Scalar>& m) {
     return m.name.find(filter) == std::string::npos && m.name != "glm_decompose" && m.name != "eigen_svd_polar";
   });
-  for (auto& method : ms) method.runAll();  // warm-up: page in the data and the code
-  for (int r = 0; r < reps; ++r)
-    for (auto& method : ms) method.times.push_back(seconds(method.runAll));
+  // Each method's repetitions run back to back, after a warm-up run of its own: the speed of a
+  // method depends on what ran just before it on this CPU (glm::decompose in float measured 65 ns
+  // after the AVX-512 kernel, 103 ns after Eigen and 189-264 ns after the AVX2 kernel when the
+  // methods were interleaved), so a method is timed only after itself.
+  for (auto& method : ms) {
+    method.runAll();  // warm-up: page in the data and the code, and leave the CPU in this method's state
+    for (int r = 0; r < reps; ++r) method.times.push_back(seconds(method.runAll));
+  }
   std::vector<ItemOut> out(data.m.size());
   const std::size_t first = rows.size();
   double glmNs = kNaN, eigenNs = kNaN;
