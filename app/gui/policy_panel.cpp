@@ -2,7 +2,8 @@
 // one group per engine), a radio for the view's policy and one for the second, with their number keys
 // and a tooltip of summary, formula and source; split view, compare all, ghost overlay, the chosen
 // policy's summary.
-// It does NOT know any policy: names and summaries are core's (policyCatalog), shown as data.
+// It does NOT know any policy: names and summaries are core's (policyCatalog); names are shown as
+// data, summaries and family names in the current language (text::coreText).
 #include "gui/panels.hpp"
 #include "gui/widgets.hpp"
 
@@ -24,7 +25,7 @@ void policyTable(AppState& state) {
       // A family's header row: the catalogue keeps each family's rows together.
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(1);
-      ImGui::TextColored(kMuted, "%s", text::verbatim(catalog[i].family).c_str());
+      ImGui::TextColored(kMuted, "%s", text::coreText(catalog[i].family).c_str());
     }
     ImGui::PushID(static_cast<int>(i));
     ImGui::TableNextRow();
@@ -33,7 +34,7 @@ void policyTable(AppState& state) {
     ImGui::TableSetColumnIndex(1);
     if (ImGui::RadioButton(text::label(text::verbatim(name), "policy").c_str(), state.policy == name)) state.policy = name;
     remember(state, "policy/" + name);
-    tip(trf(TextId::policy_summary_tip, text::verbatim(catalog[i].summary).c_str(),
+    tip(trf(TextId::policy_summary_tip, text::coreText(catalog[i].summary).c_str(),
             text::verbatim(catalog[i].formula).c_str(), text::verbatim(catalog[i].source).c_str(), i + 1));
     ImGui::TableSetColumnIndex(2);
     if (ImGui::RadioButton("##second", state.comparePolicy == name)) state.comparePolicy = name;
@@ -63,7 +64,7 @@ void showPolicyPanel(AppState& state, PanelRect rect) {
   remember(state, "policy/ghost");
   tip(TextId::policy_ghost_tip);
   for (const auto& info : policyCatalog())
-    if (info.name == state.policy) ImGui::TextWrapped("%s", text::verbatim(info.summary).c_str());
+    if (info.name == state.policy) ImGui::TextWrapped("%s", text::coreText(info.summary).c_str());
   ImGui::End();
 }
 

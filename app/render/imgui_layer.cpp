@@ -92,8 +92,10 @@ void ImGuiLayer::setGlyphNeeds(bool chineseUi, std::string_view dataText) {
 
 void ImGuiLayer::buildCjkRanges() {
   std::vector<unsigned> all = dataGlyphs_;
-  if (chineseUi_)
+  if (chineseUi_) {
     for (const text::CatalogueRow& row : text::catalogueRows()) collectCjk(row.zh, all);
+    for (const text::CoreTextRow& row : text::coreTextRows()) collectCjk(row.zh, all);
+  }
   sortUnique(all);
   std::vector<unsigned> ui = all;
   if (chineseUi_) {

@@ -30,6 +30,12 @@ constexpr std::array<CatalogueRow, kTextCount> kRows = {{
 #undef SKEWLAB_TEXT
 }};
 
+constexpr CoreTextRow kCoreTextRows[] = {
+#define SKEWLAB_CORE_ZH(en, zh) {en, zh},
+#include "core_text_zh.def"
+#undef SKEWLAB_CORE_ZH
+};
+
 Language gLanguage = Language::en;
 
 
@@ -102,6 +108,18 @@ std::string label(std::string_view shownText, std::string_view id) {
 }
 
 std::string label(TextId text, std::string_view id) { return label(std::string_view(tr(text)), id); }
+
+std::span<const CoreTextRow> coreTextRows() { return kCoreTextRows; }
+
+std::string coreText(std::string_view english) {
+  for (const CoreTextRow& row : kCoreTextRows) {
+    if (row.en != english) continue;
+    if (gLanguage == Language::zh) return std::string(row.zh);
+    if (gLanguage == Language::pseudo) return kPseudoOpen + std::string(row.en) + kPseudoClose;
+    return std::string(row.en);
+  }
+  return verbatim(english);
+}
 
 std::string verbatim(std::string_view data) {
   if (gLanguage != Language::pseudo) return std::string(data);

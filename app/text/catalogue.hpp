@@ -80,6 +80,20 @@ std::string label(TextId text, std::string_view id);
 /// The same for text that is data rather than catalogue (a node name, a core policy name).
 std::string label(std::string_view shownText, std::string_view id);
 
+/// A row of core_text_zh.def: core's English prose (a policy summary or family name) and its Chinese.
+struct CoreTextRow {
+  std::string_view en;
+  std::string_view zh;
+};
+
+/// Every row of core_text_zh.def, in file order (duplicates kept, so a test can refuse them).
+std::span<const CoreTextRow> coreTextRows();
+
+/// Core's English prose shown in the current language: Chinese answers its core_text_zh.def row;
+/// the pseudo-locale marks text that has a row as catalogue text and text that has none as data;
+/// English, and any text without a row, is shown as is (see verbatim).
+std::string coreText(std::string_view english);
+
 /// Text shown as is because it is data, not a sentence of the UI: node and scene names, file
 /// paths, core's identifiers and summaries. In the pseudo-locale it is marked "\u00AB...\u00BB", so
 /// the text check can tell data from text that skipped the catalogue.

@@ -24,6 +24,10 @@ add_executable(skewlab_catalogue_test ${PROJECT_SOURCE_DIR}/tests/text/catalogue
 target_link_libraries(skewlab_catalogue_test PRIVATE skewlab_text doctest::doctest)
 skewlab_warnings(skewlab_catalogue_test)
 doctest_discover_tests(skewlab_catalogue_test TEST_PREFIX "gui.unit: " PROPERTIES LABELS gui)
+add_executable(skewlab_core_text_test ${PROJECT_SOURCE_DIR}/tests/text/core_text_test.cpp)
+target_link_libraries(skewlab_core_text_test PRIVATE skewlab_text skewlab::core doctest::doctest)
+skewlab_warnings(skewlab_core_text_test)
+doctest_discover_tests(skewlab_core_text_test TEST_PREFIX "gui.unit: " PROPERTIES LABELS gui)
 
 # The text check: a pseudo-locale run logs every text ImGui drew; none may bypass the catalogue.
 add_executable(skewlab_gui_text_check text_check.cpp)
