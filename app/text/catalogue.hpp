@@ -95,7 +95,7 @@ std::span<const CoreTextRow> coreTextRows();
 std::string coreText(std::string_view english);
 
 /// Text shown as is because it is data, not a sentence of the UI: node and scene names, file
-/// paths, core's identifiers and summaries. In the pseudo-locale it is marked "\u00AB...\u00BB", so
+/// paths, core's identifiers and formulas (core's prose goes through coreText). In the pseudo-locale it is marked "\u00AB...\u00BB", so
 /// the text check can tell data from text that skipped the catalogue.
 std::string verbatim(std::string_view data);
 
