@@ -23,6 +23,12 @@ if ! command -v clang++ >/dev/null 2>&1; then
 fi
 echo "skewlab: clang + ASan + UBSan suite (preset asan)" >&2
 stage_start=$SECONDS
+# A build/asan configured by an earlier test.sh (with GCC) cannot switch compilers in place.
+asan_cache="$SKEWLAB_ROOT/build/asan/CMakeCache.txt"
+if [ -f "$asan_cache" ] && ! grep -q '^CMAKE_CXX_COMPILER:[A-Z]*=.*clang' "$asan_cache"; then
+  echo "skewlab: build/asan was configured with another compiler; configuring it again with clang" >&2
+  rm -rf "$SKEWLAB_ROOT/build/asan"
+fi
 (cd "$SKEWLAB_ROOT" && cmake --preset asan -DSKEWLAB_FUZZ_SECONDS="${SKEWLAB_FUZZ_SECONDS:-30}" >/dev/null)
 cmake --build "$SKEWLAB_ROOT/build/asan" -j "$(nproc)"
 echo "skewlab: asan build: $((SECONDS - stage_start)) s" >&2
