@@ -6,13 +6,15 @@ SKEWLAB_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 SKEWLAB_PRESET="${SKEWLAB_PRESET:-release}"
 SKEWLAB_BUILD_DIR="$SKEWLAB_ROOT/build/$SKEWLAB_PRESET"
 
-# Debian (bookworm) packages skewlab builds, tests and runs with.
+# Debian (bookworm) packages skewlab builds, tests and runs with: everything the app, `render`, the
+# handout and the tests open or run. tests/packages/audit.sh holds this list to what they really open
+# (each file's `dpkg -S` package must be one of these or one of their dependencies).
 SKEWLAB_PACKAGES=(
   cmake ninja-build g++ pkg-config
   libglm-dev nlohmann-json3-dev doctest-dev
-  libosmesa6-dev libglfw3-dev libimgui-dev libstb-dev fonts-dejavu-core
+  libosmesa6-dev libglfw3-dev libimgui-dev libstb-dev fonts-dejavu-core fonts-wqy-microhei
   xvfb xauth
-  libbenchmark-dev libeigen3-dev gnuplot-nox jq
+  libbenchmark-dev libeigen3-dev gnuplot-nox jq python3 strace
   clang libclang-rt-14-dev
   libgif-dev libavcodec-dev libavformat-dev libswscale-dev libx264-dev chromium
 )
