@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # README command 2: install what is missing, build, and run the whole test suite:
 #   1. the release build (GCC, warnings are errors) and its CTest suite (core, cli, render, gui,
-#      install);
+#      install) under strace, then the package audit (label packages) on what it opened and ran;
 #   2. preset asan: every target (app, tests, benchmarks, fuzzers) compiled again with clang,
 #      warnings are errors, under AddressSanitizer + UndefinedBehaviorSanitizer, and the same CTest
 #      suite run under them. That suite includes the libFuzzer targets, each for SKEWLAB_FUZZ_SECONDS
@@ -13,7 +13,18 @@ skewlab_install_packages
 
 stage_start=$SECONDS
 skewlab_build release
-(cd "$SKEWLAB_ROOT/build/release" && ctest --output-on-failure -j "$(nproc)" "$@")
+# The release suite runs under strace (opens and program starts only, filtered in the kernel), so
+# that the package audit can hold scripts/common.sh's list to every system file the tests used.
+trace="$SKEWLAB_ROOT/build/release/package-trace.log"
+rm -f "$trace"
+(cd "$SKEWLAB_ROOT/build/release" &&
+  strace --seccomp-bpf -f -qq -e signal=none -e status=successful -e trace=open,openat,execve -o "$trace" \
+    ctest --output-on-failure -j "$(nproc)" -LE packages "$@")
+if [ "$#" -eq 0 ]; then
+  (cd "$SKEWLAB_ROOT/build/release" && ctest --output-on-failure -L packages)
+else
+  echo "skewlab: package audit skipped: it needs the whole suite's trace (no ctest arguments)" >&2
+fi
 echo "skewlab: release build and tests: $((SECONDS - stage_start)) s" >&2
 [ "${SKEWLAB_QUICK:-0}" = 1 ] && exit 0
 
@@ -37,5 +48,5 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export LSAN_OPTIONS="suppressions=$SKEWLAB_ROOT/tests/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export FUZZ_SEED="${FUZZ_SEED:-1}" FUZZ_JOBS=1
-(cd "$SKEWLAB_ROOT/build/asan" && ctest --output-on-failure -j "$(nproc)" "$@")
+(cd "$SKEWLAB_ROOT/build/asan" && ctest --output-on-failure -j "$(nproc)" -LE packages "$@")
 echo "skewlab: asan tests (fuzzers included): $((SECONDS - stage_start)) s" >&2

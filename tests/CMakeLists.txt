@@ -4,9 +4,13 @@
 #   tests/render       : golden-image tests of the renderer          (label: render)
 #   tests/gui          : `skewlab app` driven by scripts, its golden  (labels: gui, render)
 #   tests/install      : find_package(skewlab) from a consumer        (label: install)
+#   tests/packages     : every system file used comes from the package list (label: packages)
 #   tests/support      : shared helpers (RNG, norms, processes, the golden-image comparator)
 find_package(doctest CONFIG REQUIRED)
 include(doctest)
+# Debian's python3 (in scripts/common.sh's list), not whichever a PATH puts first: a test must not
+# pass only on a machine with a hand-installed interpreter.
+find_program(SKEWLAB_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 
 file(GLOB SKEWLAB_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(skewlab_core_tests ${SKEWLAB_CORE_TEST_SOURCES})
@@ -31,6 +35,8 @@ add_test(NAME "install: find_package(skewlab) from a consumer project"
                  "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINK_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 set_tests_properties("install: find_package(skewlab) from a consumer project" PROPERTIES LABELS install)
+
+add_subdirectory(packages)
 
 # Benchmarks (tests/bench): built in Release when Google Benchmark and Eigen3 are found; never a CTest test.
 add_subdirectory(bench)

@@ -10,10 +10,7 @@ skewlab_warnings(skewlab_cli_tests)
 doctest_discover_tests(skewlab_cli_tests PROPERTIES LABELS cli)
 
 # README's policy table is generated from the tool's output (scripts/policy_table.py): it must match.
-find_package(Python3 COMPONENTS Interpreter)
-if(Python3_Interpreter_FOUND)
-  add_test(NAME cli.readme_policy_table_is_generated
-    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/policy_table.py $<TARGET_FILE:skewlab>
-            ${PROJECT_SOURCE_DIR}/README.md --check)
-  set_tests_properties(cli.readme_policy_table_is_generated PROPERTIES LABELS cli)
-endif()
+add_test(NAME cli.readme_policy_table_is_generated
+  COMMAND ${SKEWLAB_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/policy_table.py $<TARGET_FILE:skewlab>
+          ${PROJECT_SOURCE_DIR}/README.md --check)
+set_tests_properties(cli.readme_policy_table_is_generated PROPERTIES LABELS cli)
