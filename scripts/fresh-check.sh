@@ -38,9 +38,10 @@ if [ "${1:-}" = "--in-namespace" ]; then
     [ -s "$rootfs$frames/$f" ] || { echo "fresh-check: run.sh did not write $frames/$f" >&2; exit 1; }
   done
   n=$(find "$rootfs$frames/factor-chain" -name 'frame_*.png' | wc -l)
-  # run.sh's first frame is the command of the golden abc-chain-ghost-trs: the same Mesa draws it
-  # byte for byte.
-  if ! cmp -s "$rootfs$frames/abc-chain.png" "$rootfs/root/skewlab/screenshots/abc-chain-ghost-trs.png"; then
+  # run.sh's first frame is the command of the golden abc-chain-ghost-trs: held to it with the
+  # render tests' own comparator and tolerance.
+  if ! in_root /root/skewlab/build/release/tests/gui/skewlab_gui_image_compare "$frames/abc-chain.png" \
+         /root/skewlab/screenshots/abc-chain-ghost-trs.png "$frames/abc-chain.diff.png"; then
     echo "fresh-check: run.sh's abc-chain.png differs from screenshots/abc-chain-ghost-trs.png" >&2
     exit 1
   fi
