@@ -4,18 +4,19 @@
 
 file(GLOB_RECURSE SKEWLAB_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 file(GLOB_RECURSE SKEWLAB_CORE_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
-# Public headers are those a consumer's includes reach (the top-level ones, policies/, io/ and the
-# decompose/ headers that affine.hpp, batch.hpp and polar.hpp include). These are the
-# decomposition's internals: core's sources and the white-box tests use them through the build
-# tree, but they are not installed. (batch_kernel.inl is not a .hpp, so never installed either.)
-# tests/install checks that the installed headers include only installed headers and none of these.
-set(SKEWLAB_CORE_INTERNAL_HEADERS decompose/matrix_util.hpp decompose/qr.hpp decompose/rank_deficient_polar.hpp)
-foreach(h IN LISTS SKEWLAB_CORE_INTERNAL_HEADERS)
-  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${h})
-    message(FATAL_ERROR "core/CMakeLists.txt lists ${h} as internal, but there is no such header")
-  endif()
-  list(REMOVE_ITEM SKEWLAB_CORE_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/${h})
-endforeach()
+# Public headers are every .hpp outside a detail/ folder. A detail/ folder holds internals (today
+# core/decompose/detail/: tolerances, the shared predicates, matrix helpers, QR, the rank-deficient
+# polar path, the SIMD kernels' lane block): core's sources and the white-box tests use them through
+# the build tree, but they are not installed (nor is any .inl, which is not a .hpp).
+# tests/install checks that the installed headers include only installed headers, that none of
+# these is installed, and that no installed path has a detail/ folder.
+set(SKEWLAB_CORE_INTERNAL_HEADERS ${SKEWLAB_CORE_HEADERS})
+list(FILTER SKEWLAB_CORE_INTERNAL_HEADERS INCLUDE REGEX "/detail/")
+list(FILTER SKEWLAB_CORE_HEADERS EXCLUDE REGEX "/detail/")
+list(TRANSFORM SKEWLAB_CORE_INTERNAL_HEADERS REPLACE "^${CMAKE_CURRENT_SOURCE_DIR}/" "")
+if(NOT SKEWLAB_CORE_INTERNAL_HEADERS)
+  message(FATAL_ERROR "core/CMakeLists.txt found no internal header under a detail/ folder")
+endif()
 
 add_library(skewlab_core STATIC ${SKEWLAB_CORE_SOURCES})
 add_library(skewlab::core ALIAS skewlab_core)

@@ -22,7 +22,7 @@ if(SKEWLAB_BUILD_APP)
 endif()
 
 # skewlab::core is usable from another CMake project after `cmake --install`, and installs only
-# its public headers (core/CMakeLists.txt names the internal ones).
+# its public headers (core/CMakeLists.txt: everything outside a detail/ folder).
 get_target_property(SKEWLAB_INTERNAL_HEADERS skewlab_core SKEWLAB_INTERNAL_HEADERS)
 string(REPLACE ";" "|" SKEWLAB_INTERNAL_HEADERS "${SKEWLAB_INTERNAL_HEADERS}")
 add_test(NAME "install: find_package(skewlab) from a consumer project"

@@ -3,22 +3,16 @@
 
 #include <algorithm>
 
-#include "matrix_util.hpp"
-#include "tolerances.hpp"
+#include "detail/decompose_rules.hpp"
+#include "detail/matrix_util.hpp"
 
 #include "../transform.hpp"
 
 namespace skewlab {
 
-namespace decompose_detail {
-#define SKEWLAB_RULE inline
-#include "decompose_rules.inl"
-#undef SKEWLAB_RULE
-}  // namespace decompose_detail
-
 namespace {
 
-using namespace decompose_detail;
+using namespace detail;
 
 template <class Scalar> AffineDecomposition<Scalar> identityParts(DecomposeStatus status) {
   AffineDecomposition<Scalar> d{};

@@ -4,6 +4,7 @@
 // per lane whether the SIMD result is usable (the kernel flags such lanes; they are redone here by
 // affineDecompose).
 #include "batch.hpp"
+#include "detail/batch_lanes.hpp"
 
 #include "../transform.hpp"
 
@@ -13,7 +14,7 @@ namespace skewlab {
 
 namespace {
 
-using batch_detail::LaneBlock;
+using detail::LaneBlock;
 
 // glm stores a 4x4 as 16 contiguous scalars, column by column; the kernels read them as such.
 static_assert(sizeof(Mat4<float>) == 16 * sizeof(float));
@@ -48,8 +49,8 @@ struct SimdStep {
   void (*run)(const float* matrices, int count, LaneBlock& out, bool wantU);
 };
 SimdStep simdStep(BatchKernel kernel) {
-  return kernel == BatchKernel::avx512 ? SimdStep{batch_detail::kAvx512Lanes, batch_detail::decomposeLanesAvx512}
-                                       : SimdStep{batch_detail::kAvx2Lanes, batch_detail::decomposeLanesAvx2};
+  return kernel == BatchKernel::avx512 ? SimdStep{detail::kAvx512Lanes, detail::decomposeLanesAvx512}
+                                       : SimdStep{detail::kAvx2Lanes, detail::decomposeLanesAvx2};
 }
 bool isSimd(BatchKernel kernel) { return kernel == BatchKernel::avx2 || kernel == BatchKernel::avx512; }
 
@@ -101,8 +102,8 @@ std::string_view toString(BatchKernel kernel) {
 
 bool batchKernelAvailable(BatchKernel kernel) {
   switch (kernel) {
-    case BatchKernel::avx2: return batch_detail::avx2KernelCompiled() && cpuSupports(BatchKernel::avx2);
-    case BatchKernel::avx512: return batch_detail::avx512KernelCompiled() && cpuSupports(BatchKernel::avx512);
+    case BatchKernel::avx2: return detail::avx2KernelCompiled() && cpuSupports(BatchKernel::avx2);
+    case BatchKernel::avx512: return detail::avx512KernelCompiled() && cpuSupports(BatchKernel::avx512);
     default: return true;
   }
 }

@@ -7,7 +7,8 @@
 // file-local functions are compiled for AVX2, so no AVX2 copy of a shared inline function can be
 // picked by the linker for a non-AVX2 caller); choose the kernel at run time (batch.cpp does).
 #include "batch.hpp"
-#include "tolerances.hpp"
+#include "detail/batch_lanes.hpp"
+#include "detail/tolerances.hpp"
 
 #if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
 #define SKEWLAB_HAVE_AVX2_KERNEL 1
@@ -18,7 +19,7 @@
 
 #include <cfloat>
 
-namespace skewlab::batch_detail {
+namespace skewlab::detail {
 
 #if SKEWLAB_HAVE_AVX2_KERNEL
 
@@ -103,7 +104,7 @@ SKEWLAB_SIMD bool matrixFinite(const float* m) {
   return _mm256_movemask_ps(bad) == 0;
 }
 
-#include "batch_kernel.inl"
+#include "detail/batch_kernel.inl"
 
 }  // namespace
 
@@ -116,4 +117,4 @@ void decomposeLanesAvx2(const float*, int count, LaneBlock& out, bool) { out.sca
 
 #endif
 
-}  // namespace skewlab::batch_detail
+}  // namespace skewlab::detail

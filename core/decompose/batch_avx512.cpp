@@ -8,7 +8,8 @@
 // use mask registers as such (masks are lane vectors, as in the AVX2 layer, so that the kernel
 // source is one; the conversions cost a few instructions per comparison).
 #include "batch.hpp"
-#include "tolerances.hpp"
+#include "detail/batch_lanes.hpp"
+#include "detail/tolerances.hpp"
 
 #if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
 #define SKEWLAB_HAVE_AVX512_KERNEL 1
@@ -26,7 +27,7 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
-namespace skewlab::batch_detail {
+namespace skewlab::detail {
 
 #if SKEWLAB_HAVE_AVX512_KERNEL
 
@@ -112,7 +113,7 @@ SKEWLAB_SIMD bool matrixFinite(const float* m) {
   return _mm512_cmp_ps_mask(_mm512_sub_ps(v, v), _mm512_setzero_ps(), _CMP_NEQ_UQ) == 0;
 }
 
-#include "batch_kernel.inl"
+#include "detail/batch_kernel.inl"
 
 }  // namespace
 
@@ -125,4 +126,4 @@ void decomposeLanesAvx512(const float*, int count, LaneBlock& out, bool) { out.s
 
 #endif
 
-}  // namespace skewlab::batch_detail
+}  // namespace skewlab::detail

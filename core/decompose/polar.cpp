@@ -1,10 +1,10 @@
 // Polar decomposition X = Q S: plain / scaled Newton iteration and a rank-deficient fallback.
 #include "polar.hpp"
 
-#include "matrix_util.hpp"
 #include "polar_quaternion.hpp"
-#include "rank_deficient_polar.hpp"
-#include "tolerances.hpp"
+#include "detail/decompose_rules.hpp"
+#include "detail/matrix_util.hpp"
+#include "detail/rank_deficient_polar.hpp"
 
 #include <algorithm>
 #include <array>
@@ -28,15 +28,9 @@ std::optional<PolarMethod> parsePolarMethod(std::string_view name) {
   return std::nullopt;
 }
 
-namespace decompose_detail {
-#define SKEWLAB_RULE inline
-#include "decompose_rules.inl"
-#undef SKEWLAB_RULE
-}  // namespace decompose_detail
-
 namespace {
 
-using namespace decompose_detail;
+using namespace detail;
 
 static_assert(PolarOptions{}.maxIterations == kDefaultMaxIterations);
 

@@ -3,14 +3,8 @@
 // decomposition of a 3 x 3 matrix", Numer. Algorithms 73).
 #include "polar_quaternion.hpp"
 
-#include "matrix_util.hpp"
-#include "tolerances.hpp"
-
-#define SKEWLAB_RULE inline
-namespace skewlab::decompose_detail {
-#include "decompose_rules.inl"
-}  // namespace skewlab::decompose_detail
-#undef SKEWLAB_RULE
+#include "detail/decompose_rules.hpp"
+#include "detail/matrix_util.hpp"
 
 #include <cmath>
 #include <limits>
@@ -20,16 +14,14 @@ namespace skewlab {
 
 namespace {
 
-using namespace decompose_detail;
+using namespace detail;
 using Work = double;
 
-constexpr int kMaxRootSteps = 8;
-
-// Phase 4's stopping test: a Halley step <= 8 eps l for double; for float input 2^-13 l: Halley's
-// error after such a step is ~K 2^-39 l with K ~ (l / gap)^2, gap = 2 (s2 + s3), below what a float Q
-// shows unless s2 + s3 < ~0.03 l, and the acceptance test hands those rare cases to scaled Newton.
+// Phase 4's stopping test: a Halley step <= 8 eps l for double, <= 2^-13 l for float input
+// (kQuaternionRootStepEps, kQuaternionFloatRootStep in tolerances.hpp).
 template <class Scalar> constexpr Work rootStepTolerance() {
-  return std::is_same_v<Scalar, float> ? Work(1.0 / (1 << 13)) : 8 * std::numeric_limits<Work>::epsilon();
+  return std::is_same_v<Scalar, float> ? Work(kQuaternionFloatRootStep)
+                                       : kQuaternionRootStepEps * std::numeric_limits<Work>::epsilon();
 }
 
 // Phase 6's acceptance bound on ||skew(Q^T X)||_F / ||X||_F: 64 eps of double for double input,
@@ -126,7 +118,7 @@ template <class Scalar> QuaternionPolarResult<Scalar> quaternionPolar(const Mat3
   const Work p2 = -2 * n, p1 = -8 * d, p0 = n * n - 4 * c;
   Work l = std::sqrt(n + 2 * std::sqrt(c + 2 * d * std::sqrt(3 * n)));
   bool rootFound = false;
-  while (out.rootSteps < kMaxRootSteps) {
+  while (out.rootSteps < kMaxHalleySteps) {
     const Work l2 = l * l;
     const Work p = (l2 + p2) * l2 + p1 * l + p0;
     const Work dp = (4 * l2 + 2 * p2) * l + p1;

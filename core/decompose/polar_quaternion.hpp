@@ -25,13 +25,6 @@ template <class Scalar> struct QuaternionPolarResult {
   QuaternionPolarOutcome outcome;
 };
 
-/// Acceptance threshold of quaternionPolar for double input, in units of double's eps (for float
-/// input it is one float eps). With Q orthogonal, X - Q S = Q skew(Q^T X), so the test bounds the
-/// reconstruction error directly. On the benchmark's conditioned families the double residual's
-/// largest value is ~45 eps (near-singular set, sigma_min = 1e-6 sigma_max); 64 leaves a margin while
-/// still rejecting a Q off by more than ~64 eps / sigma.
-inline constexpr double kQuaternionPolarAcceptEps = 64.0;
-
 /// Polar factor of X by the quaternion route, computed in double (for float input scalar double
 /// arithmetic costs the same per operation; results are rounded once at the end).
 /// Phase 1 (scale): float input as is (its squares and fourth powers cannot under- or overflow in

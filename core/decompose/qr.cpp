@@ -1,5 +1,5 @@
 // Givens QR of a 3x3 matrix (Golub & Van Loan, 4th ed., Algorithm 5.2.4 for a 3x3).
-#include "qr.hpp"
+#include "detail/qr.hpp"
 
 #include <cmath>
 #include <initializer_list>

@@ -1,9 +1,9 @@
 // Phase 3 of polarDecompose: X = Q S for a numerically rank-deficient X (see polar.hpp), built on a
 // one-sided Jacobi SVD of X itself (see rank_deficient_polar.hpp).
-#include "rank_deficient_polar.hpp"
+#include "detail/rank_deficient_polar.hpp"
 
-#include "matrix_util.hpp"
-#include "tolerances.hpp"
+#include "detail/matrix_util.hpp"
+#include "detail/tolerances.hpp"
 
 #include <algorithm>
 #include <array>
@@ -12,7 +12,7 @@
 #include <type_traits>
 #include <utility>
 
-namespace skewlab::decompose_detail {
+namespace skewlab::detail {
 
 // Singular values at or below kSingularRcondEps eps s_1 are dropped: the rank threshold of
 // polar.hpp Phase 1 (tolerances.hpp), so the path keeps exactly what Phase 1 could not tell from 0.
@@ -107,4 +107,4 @@ template OneSidedJacobiSvd<double> oneSidedJacobiSvd(const Mat3<double>&);
 template PolarResult<float> rankDeficientPolar(const Mat3<float>&);
 template PolarResult<double> rankDeficientPolar(const Mat3<double>&);
 
-}  // namespace skewlab::decompose_detail
+}  // namespace skewlab::detail

@@ -1,19 +1,13 @@
 // The 24 proper signed permutations and the closest-to-reference choice among them.
 #include "snuggle.hpp"
 
-#include "tolerances.hpp"
+#include "detail/decompose_rules.hpp"
 
 #include <array>
 #include <cmath>
 #include <limits>
 
 namespace skewlab {
-
-namespace decompose_detail {
-#define SKEWLAB_RULE inline
-#include "decompose_rules.inl"
-#undef SKEWLAB_RULE
-}  // namespace decompose_detail
 
 namespace {
 
@@ -70,7 +64,7 @@ SnuggleResult<Scalar> snuggle(const Mat3<Scalar>& u, const Vec3<Scalar>& k, cons
   // so two traces that are equal in exact arithmetic differ by <= 4 eps; 8 eps treats those as ties
   // (e.g. both in-plane choices at exactly 45 degrees) and gives them to the lowest index, while a
   // chosen trace is never more than 8 + 4 = 12 eps below the best one.
-  const Scalar tieTol = decompose_detail::snuggleTieTolerance(Scalar(0));
+  const Scalar tieTol = detail::snuggleTieTolerance(Scalar(0));
   const Mat3<Scalar> d = glm::transpose(reference) * u;  // D C_i = reference^T U C_i
   // All 24 traces first (no branches), then the first best within the tie tolerance.
   // tr(D C_i) = sum_j sign_j D(j, axis_j) (glm is m[column][row]). Per axis order the three entries
@@ -90,7 +84,7 @@ SnuggleResult<Scalar> snuggle(const Mat3<Scalar>& u, const Vec3<Scalar>& k, cons
   Scalar bestTrace = std::numeric_limits<Scalar>::quiet_NaN();
   for (int i = 0; i < kSnuggleCandidateCount; ++i) {
     const Scalar trace = traces[i];
-    if (decompose_detail::outranks(trace, bestTrace, tieTol) || (std::isnan(bestTrace) && !std::isnan(trace))) {
+    if (detail::outranks(trace, bestTrace, tieTol) || (std::isnan(bestTrace) && !std::isnan(trace))) {
       best = i;
       bestTrace = trace;
     }

@@ -18,7 +18,7 @@ struct SnuggleCandidateTerms {
   std::array<int, 3> sign;  // each +1 or -1; their product is the permutation's parity
 };
 
-namespace snuggle_detail {
+namespace detail {
 inline constexpr int kAxisOrders[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
 inline constexpr int kEvenSigns[4][3] = {{1, 1, 1}, {-1, -1, 1}, {-1, 1, -1}, {1, -1, -1}};
 // Parity of a permutation of {0, 1, 2}: +1 when it is a rotation of (0, 1, 2), else -1.
@@ -34,7 +34,7 @@ constexpr std::array<SnuggleCandidateTerms, 24> makeCandidates() {
   }
   return out;
 }
-}  // namespace snuggle_detail
+}  // namespace detail
 
 /// The 24 candidates, the one home of their order and signs (snuggle, the SIMD kernels' tables,
 /// the app's Snuggle panel and the tests all read this).
@@ -43,7 +43,7 @@ constexpr std::array<SnuggleCandidateTerms, 24> makeCandidates() {
 /// patterns (---, ++-, +-+, -++) for odd orders (x,z,y), (y,x,z), (z,y,x), so that det stays +1.
 /// C_0 = I.
 inline constexpr std::array<SnuggleCandidateTerms, kSnuggleCandidateCount> kSnuggleCandidates =
-    snuggle_detail::makeCandidates();
+    detail::makeCandidates();
 
 /// Candidate `index` as data. Precondition: 0 <= index < 24 (otherwise candidate 0, the identity).
 constexpr const SnuggleCandidateTerms& snuggleCandidateTerms(int index) {

@@ -1,16 +1,10 @@
 // Symmetric 3x3 eigen-decomposition: cyclic Jacobi and (shifted) QR iteration.
 #include "spectral.hpp"
 
-#include "matrix_util.hpp"
-#include "qr.hpp"
 #include "spectral_direct.hpp"
-#include "tolerances.hpp"
-
-namespace skewlab::decompose_detail {
-#define SKEWLAB_RULE inline
-#include "decompose_rules.inl"
-#undef SKEWLAB_RULE
-}  // namespace skewlab::decompose_detail
+#include "detail/decompose_rules.hpp"
+#include "detail/matrix_util.hpp"
+#include "detail/qr.hpp"
 
 #include <array>
 
@@ -34,7 +28,7 @@ std::optional<SpectralMethod> parseSpectralMethod(std::string_view name) {
 
 namespace {
 
-using namespace decompose_detail;
+using namespace detail;
 
 static_assert(SpectralOptions{}.maxIterations == kDefaultMaxIterations);
 
@@ -117,7 +111,7 @@ template <class Scalar> Scalar wilkinsonShift(Scalar x, Scalar y, Scalar z) {
 }
 
 template <class Scalar> SpectralResult<Scalar> qrIteration(const Mat3<Scalar>& sn, int maxSteps, bool shift) {
-  const Scalar tol = Scalar(4) * std::numeric_limits<Scalar>::epsilon() * frobeniusNorm(sn);
+  const Scalar tol = Scalar(kQrDeflationEps) * std::numeric_limits<Scalar>::epsilon() * frobeniusNorm(sn);
   Mat3<Scalar> a = sn;
   Mat3<Scalar> u = identity3<Scalar>();
   SpectralResult<Scalar> out{};

@@ -2,14 +2,8 @@
 // "A Robust Eigensolver for 3 x 3 Symmetric Matrices", Geometric Tools, for the eigenvectors).
 #include "spectral_direct.hpp"
 
-#include "matrix_util.hpp"
-#include "tolerances.hpp"
-
-namespace skewlab::decompose_detail {
-#define SKEWLAB_RULE inline
-#include "decompose_rules.inl"
-#undef SKEWLAB_RULE
-}  // namespace skewlab::decompose_detail
+#include "detail/decompose_rules.hpp"
+#include "detail/matrix_util.hpp"
 
 #include <cmath>
 #include <limits>
@@ -19,10 +13,8 @@ namespace skewlab {
 
 namespace {
 
-using namespace decompose_detail;
+using namespace detail;
 using Work = double;
-
-constexpr int kMaxRootSteps = 8;
 
 // Phase 5's acceptance bound on ||offdiag(U^T S U)||_F / ||S||_F: 32 eps of double for double
 // input; one eps of float for float input (U and k are rounded to float anyway).
@@ -98,12 +90,12 @@ template <class Scalar> DirectEigenResult<Scalar> directEigen(const Mat3<Scalar>
     const Work side = detK >= 0 ? 1 : -1;
     const Work r = side * detK;
     Work mu = std::sqrt(4 * h / 3);
-    for (int step = 0; step < kMaxRootSteps; ++step) {
+    for (int step = 0; step < kMaxHalleySteps; ++step) {
       const Work f = (mu * mu - h) * mu - r;
       const Work df = 3 * mu * mu - h;
       const Work delta = 2 * f * df / (2 * df * df - f * 6 * mu);
       mu -= delta;
-      if (std::abs(delta) <= 4 * std::numeric_limits<Work>::epsilon() * mu) break;
+      if (std::abs(delta) <= kDirectRootStepEps * std::numeric_limits<Work>::epsilon() * mu) break;
     }
     // Phase 3: its eigenvector, the longest cross product of two rows of S' - lambda I.
     Mat3<Work> minusLambda = shifted;

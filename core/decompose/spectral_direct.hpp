@@ -16,13 +16,6 @@ template <class Scalar> struct DirectEigenResult {
   bool accepted;           // offDiagonal within Phase 5's bound and all finite
 };
 
-/// Acceptance threshold of directEigen for double input, in units of double's eps (for float input
-/// it is one float eps): U^T S U is diagonal to this relative level, which bounds
-/// ||S - U K U^T||_F / ||S||_F by the same amount (U orthogonal).
-/// The method is backward stable in practice (residuals of a few eps, Eberly 2014); 32 rejects
-/// a failed eigenvector while never rejecting rounding noise on the test families.
-inline constexpr double kDirectEigenAcceptEps = 32.0;
-
 /// Eigen-decomposition of S = S^T (only (S + S^T)/2 is used), computed in double for float input.
 /// Phase 1 (scale, shift): float input as is, double input divided by a power of two (largest
 ///   entry in [0.5, 1)); m = tr S' / 3, K = S' - m I, h = ||K||_F^2 / 2. If h == 0, S = m I (U = I).

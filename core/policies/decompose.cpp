@@ -1,7 +1,8 @@
 // Multiply-then-decompose inheritance: identity-referenced and temporal snuggle.
 #include "decompose.hpp"
 
-#include "../decompose/matrix_util.hpp"
+#include "../decompose/detail/matrix_util.hpp"
+#include "../decompose/detail/tolerances.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -9,7 +10,7 @@
 namespace skewlab {
 
 template <class Scalar> bool hasNonUniformScale(const Mat4<Scalar>& world) {
-  using namespace decompose_detail;
+  using namespace detail;
   const Mat3<Scalar> l = linearPart(world);
   // Normalise first (exact powers of two) unless the entries are in the range where that changes
   // nothing: the Gram matrix of a 1e30-scaled float matrix overflows. The test is scale-invariant.
@@ -20,7 +21,7 @@ template <class Scalar> bool hasNonUniformScale(const Mat4<Scalar>& world) {
   const Mat3<Scalar> gram = glm::transpose(ln) * ln;
   const Scalar mean = (gram[0][0] + gram[1][1] + gram[2][2]) / Scalar(3);
   const Scalar deviation = frobeniusNorm(gram - Mat3<Scalar>(mean));
-  return !(deviation <= Scalar(128) * std::numeric_limits<Scalar>::epsilon() * mean);
+  return !(deviation <= Scalar(kUniformScaleEps) * std::numeric_limits<Scalar>::epsilon() * mean);
 }
 
 namespace {

@@ -4,8 +4,8 @@
 
 #include "decompose/affine.hpp"
 #include "decompose/batch.hpp"
-#include "decompose/qr.hpp"
-#include "decompose/tolerances.hpp"
+#include "decompose/detail/qr.hpp"
+#include "decompose/detail/tolerances.hpp"
 
 #include <doctest/doctest.h>
 
@@ -280,7 +280,7 @@ namespace {
 // whose trace exceeds the best so far by more than kSnuggleTieEps eps wins; NaN never wins.
 template <class Scalar> int bruteForceSnuggleIndex(const Mat3<Scalar>& u, const Mat3<Scalar>& reference) {
   const Mat3<Scalar> d = glm::transpose(reference) * u;
-  const Scalar tol = Scalar(decompose_detail::kSnuggleTieEps) * std::numeric_limits<Scalar>::epsilon();
+  const Scalar tol = Scalar(detail::kSnuggleTieEps) * std::numeric_limits<Scalar>::epsilon();
   int best = 0;
   Scalar bestTrace = std::numeric_limits<Scalar>::quiet_NaN();
   for (int i = 0; i < kSnuggleCandidateCount; ++i) {

@@ -4,7 +4,7 @@
 #include "test_decompose_helpers.hpp"
 
 #include "decompose/polar.hpp"
-#include "decompose/rank_deficient_polar.hpp"
+#include "decompose/detail/rank_deficient_polar.hpp"
 
 #include <doctest/doctest.h>
 
@@ -16,9 +16,9 @@
 
 using namespace skewlab;
 using namespace skewlab::test;
-using skewlab::decompose_detail::kOneSidedJacobiMaxSweeps;
-using skewlab::decompose_detail::oneSidedJacobiSvd;
-using skewlab::decompose_detail::rankDeficientPolar;
+using skewlab::detail::kOneSidedJacobiMaxSweeps;
+using skewlab::detail::oneSidedJacobiSvd;
+using skewlab::detail::rankDeficientPolar;
 
 namespace {
 

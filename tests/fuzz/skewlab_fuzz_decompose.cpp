@@ -20,6 +20,7 @@
 #include "decompose_invariants.hpp"
 
 #include <skewlab/decompose/batch.hpp>
+#include <skewlab/decompose/detail/batch_lanes.hpp>
 
 #include <cstddef>
 #include <cstdio>
@@ -115,7 +116,7 @@ void run(const std::uint8_t* data, std::size_t size, bool raw, int lowRank, cons
   // The batch computes affineDecompose with the default options (identity snuggle).
   const bool defaults = options.polar.method == PolarMethod::scaled && options.spectral.method == SpectralMethod::jacobi &&
                         options.spectral.qrShift && !options.snuggleReference;
-  if (defaults) runBatch(m, 1 + size % (2 * batch_detail::kMaxLanes));
+  if (defaults) runBatch(m, 1 + size % (2 * detail::kMaxLanes));
 }
 
 }  // namespace

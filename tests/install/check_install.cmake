@@ -1,6 +1,6 @@
 # Installs the build tree into a scratch prefix, checks the installed headers (every quoted include
-# of an installed header is installed; none of core's internal headers is), then builds
-# tests/install/consumer against the prefix and runs it.
+# of an installed header is installed; none of core's internal headers, and nothing under a detail/
+# folder, is), then builds tests/install/consumer against the prefix and runs it.
 # Arguments: -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DINTERNAL_HEADERS=a.hpp|b/c.hpp
 # [-DCXX_FLAGS=... -DLINK_FLAGS=...] (the flags of the build under test, so a sanitizer build's
 # library links into the consumer).
@@ -23,6 +23,11 @@ endif()
 foreach(h IN LISTS INTERNAL_HEADERS)
   if(EXISTS ${include_root}/${h})
     message(FATAL_ERROR "internal header ${h} was installed")
+  endif()
+endforeach()
+foreach(h IN LISTS installed)
+  if(h MATCHES "(^|/)detail/")
+    message(FATAL_ERROR "${h} is under a detail/ folder (internal) but was installed")
   endif()
 endforeach()
 foreach(h IN LISTS installed)

@@ -4,7 +4,7 @@
 // reflections (three rotations are the whole job for 3x3 and keep det Q = +1).
 // Givens QR is backward stable with no tolerance at all: no "dependent column" test decides
 // anything, so a graded A (columns of size 1 and ~eps) loses nothing below the diagonal.
-#include "../conventions.hpp"
+#include "../../conventions.hpp"
 
 namespace skewlab {
 

@@ -5,7 +5,7 @@
 // the including file's anonymous namespace (so each ISA's copy stays private to its file).
 //
 // The including file provides:
-//   kKernelLanes             lanes per step (a multiple of 8, <= batch_detail::kMaxLanes)
+//   kKernelLanes             lanes per step (a multiple of 8, <= detail::kMaxLanes)
 //   SKEWLAB_SIMD             attribute for the small always-inline helpers (target ISA + inline)
 //   SKEWLAB_SIMD_KERNEL      attribute for the kernel template itself (target ISA)
 //   struct V                 kKernelLanes floats; a mask is a V whose lanes are all-ones or zero
@@ -30,7 +30,7 @@ SKEWLAB_SIMD V bothSet(V a, V b) { return a & b; }
 
 // The scalar units' constants (tolerances.hpp), in the kernel's float. The stopping tests below are
 // the scalar ones compared squared (both sides >= 0), which saves square roots per step.
-namespace tol = ::skewlab::decompose_detail;
+namespace tol = ::skewlab::detail;
 constexpr float kEps = FLT_EPSILON;
 constexpr int kMaxIterations = tol::kDefaultMaxIterations;
 constexpr float kStepTolEps = float(tol::kStepTolEps);

@@ -1,27 +1,14 @@
 #pragma once
 // rankDeficientPolar: Phase 3 of polarDecompose, the construction used when X is numerically
 // rank-deficient (or its hand is not determined), and the one-sided Jacobi SVD it is built on.
+// Its sweep cap and stopping tolerance are kOneSidedJacobiMaxSweeps and kOneSidedJacobiTolEps
+// (tolerances.hpp).
 // Internal to core/decompose; callers use polarDecompose. It does NOT test whether X is
 // rank-deficient: polarDecompose decides that.
-#include "polar.hpp"
+#include "../polar.hpp"
+#include "tolerances.hpp"
 
-namespace skewlab::decompose_detail {
-
-/// Sweep cap of oneSidedJacobiSvd. Cyclic Jacobi converges quadratically once the columns are
-/// roughly orthogonal (Wilkinson 1962; for one-sided Jacobi, Demmel & Veselic 1992, section 4): on a
-/// 3x3 that is 2-3 sweeps after 1-2 linear ones, plus one sweep that finds nothing to rotate: the
-/// seeded families of tests/core/test_rank_deficient_polar.cpp need at most 5 in float, 6 in
-/// double, and the test holds the cap to a 2x margin over that. 16 is a >2x margin that still
-/// bounds the cost (16 x 3 rotations) for input that somehow never passes the test; the columns are
-/// then as orthogonal as the last sweep left them, and the construction below stays valid.
-inline constexpr int kOneSidedJacobiMaxSweeps = 16;
-
-/// Pairs (p, q) whose columns satisfy |a_p . a_q| <= kOneSidedJacobiTolEps eps |a_p| |a_q| are left
-/// alone. The computed dot product of two 3-vectors errs by up to gamma_3 |a_p| |a_q| ~ 3 eps |a_p| |a_q|
-/// (Higham, Accuracy and Stability, 3.1), and a rotation leaves its own pair orthogonal only to ~2 eps
-/// relative, so a threshold at or below ~5 eps could keep rotating on rounding noise; 8 eps stops
-/// reliably and is still orthogonal to working precision.
-inline constexpr int kOneSidedJacobiTolEps = 8;
+namespace skewlab::detail {
 
 /// X V = W with V orthogonal and W's columns mutually orthogonal: the SVD X = U diag(sigma) V^T with
 /// u_i = w_i / sigma_i, by one-sided (Hestenes) Jacobi.
@@ -72,4 +59,4 @@ template <class Scalar> OneSidedJacobiSvd<Scalar> oneSidedJacobiSvd(const Mat3<S
 /// See also polarDecompose, oneSidedJacobiSvd.
 template <class Scalar> PolarResult<Scalar> rankDeficientPolar(const Mat3<Scalar>& x);
 
-}  // namespace skewlab::decompose_detail
+}  // namespace skewlab::detail

@@ -2,7 +2,7 @@
 // Small numerical helpers shared by the core/decompose units: finiteness tests, overflow-safe
 // Frobenius norms, exact power-of-two rescaling, cofactors and a pivoted 3x3 inverse.
 // It does NOT try to be a general linear-algebra library; everything here is 3x3 and inline.
-#include "../conventions.hpp"
+#include "../../conventions.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <utility>
 #include <limits>
 
-namespace skewlab::decompose_detail {
+namespace skewlab::detail {
 
 template <class Scalar> bool allFinite(const Mat3<Scalar>& m) {
   for (int c = 0; c < 3; ++c)
@@ -191,4 +191,4 @@ template <class Scalar> Vec3<Scalar> anyPerpendicular(const Vec3<Scalar>& v) {
   return glm::normalize(glm::cross(v, axis));
 }
 
-}  // namespace skewlab::decompose_detail
+}  // namespace skewlab::detail
