@@ -36,7 +36,7 @@ struct DecomposeOptions {
   bool rowVector = false;
   bool useDouble = false;
   bool json = false;
-  AffineOptions affine;
+  AffineOptions affine = withDiagnostics();  // it prints the residuals
 };
 
 nlohmann::ordered_json jsonQuat(const Quat<float>& q) {

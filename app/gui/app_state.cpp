@@ -95,7 +95,7 @@ void evaluate(AppState& state) {
   PolarOptions plain{PolarMethod::newton, 20, true}, scaled{PolarMethod::scaled, 20, true};
   l.polarPlain = polarDecompose(linearPart(m), plain);
   l.polarScaled = polarDecompose(linearPart(m), scaled);
-  AffineOptions options;
+  AffineOptions options = withDiagnostics();  // the Snuggle table shows all 24 candidate angles
   SnuggleState& sn = state.snuggle;
   if (sn.previousUNode != state.selected) sn.previousU.reset();  // a new selection starts from I
   if (sn.previousFrameReference && sn.previousU) options.snuggleReference = Mat3<double>(*sn.previousU);

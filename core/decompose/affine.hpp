@@ -21,12 +21,23 @@ struct AffineOptions {
   /// Rotation the stretch frame U is snuggled towards; nullopt = identity (Shoemake's snuggle).
   /// Pass the previous frame's U for the frame-to-frame variant.
   std::optional<Mat3<double>> snuggleReference;
-  /// Fill AffineDecomposition::residuals (5 extra matrix products and norms). Off: they are NaN.
-  bool computeResiduals = true;
-  /// Fill snuggleCandidateAnglesRad with all 24 angles (24 atan2). Off: they are NaN (snuggleIndex
-  /// and snuggleAngleRad are always filled). The hierarchy policies turn both off.
-  bool candidateAngles = true;
+  /// Fill AffineDecomposition::residuals: 7 more 3x3 products (4 for F R U K U^T, R^T R, U^T U,
+  /// Q^T X) and 5 Frobenius norms. Off (the default, as the hierarchy policies and the batch run):
+  /// they are NaN.
+  bool computeResiduals = false;
+  /// Fill snuggleCandidateAnglesRad with all 24 angles (24 atan2). Off (the default): they are NaN
+  /// (snuggleIndex and snuggleAngleRad are always filled).
+  bool candidateAngles = false;
 };
+
+/// `options` with the diagnostics on: residuals and all 24 candidate angles, what a caller that shows
+/// them asks for (the CLI's decompose, the Snuggle lesson's table). The factors, iteration counts and
+/// snuggle choice are the same as without them.
+inline AffineOptions withDiagnostics(AffineOptions options = {}) {
+  options.computeResiduals = true;
+  options.candidateAngles = true;
+  return options;
+}
 
 /// Every factor of M = T F R U K U^T, plus diagnostics.
 template <class Scalar> struct AffineDecomposition {

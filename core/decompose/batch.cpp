@@ -54,14 +54,12 @@ SimdStep simdStep(BatchKernel kernel) {
 }
 bool isSimd(BatchKernel kernel) { return kernel == BatchKernel::avx2 || kernel == BatchKernel::avx512; }
 
-// The batch returns factors only: no residuals, no candidate angles, and the kernels' methods
-// (batch.hpp); the other fields are the same as with the default options.
+// The kernels' methods (batch.hpp), otherwise the default options (factors only: no residuals, no
+// candidate angles).
 AffineOptions factorsOnly() {
   AffineOptions options;
   options.polar.method = kBatchPolarMethod;
   options.spectral.method = kBatchSpectralMethod;
-  options.computeResiduals = false;
-  options.candidateAngles = false;
   return options;
 }
 

@@ -8,7 +8,7 @@
 //                               hierarchy policy needs (see recomposeShearFree).
 // What it does NOT do: a snuggle reference other than identity (the temporal policy stays scalar),
 // plain Newton or the QR eigen-iteration (the kernel is scaled Newton + cyclic Jacobi, the scalar
-// defaults), iterates, residuals or candidate angles (use affineDecompose for the explorer), and it
+// defaults), iterates, residuals or candidate angles (use affineDecompose with withDiagnostics), and it
 // does not vectorise double (double goes item by item through affineDecompose).
 //
 // Agreement with the scalar path: a lane the SIMD kernel is not sure about (non-finite entries,

@@ -26,14 +26,6 @@ template <class Scalar> bool hasNonUniformScale(const Mat4<Scalar>& world) {
 
 namespace {
 
-// What the policies need from affineDecompose: the factors, not the explorer's diagnostics.
-AffineOptions policyOptions() {
-  AffineOptions options;
-  options.computeResiduals = false;
-  options.candidateAngles = false;
-  return options;
-}
-
 // hasNonUniformScale(world[parent]), computed once per parent and cached in `scaleClass`
 // (0 = not yet known). The parent's world must be final.
 template <class Scalar>
@@ -120,7 +112,7 @@ void TemporalDecomposePolicy<Scalar>::evaluateInto(const HierarchyT<Scalar>& h, 
       hasPrevious_[slot] = 0;
       continue;
     }
-    AffineOptions options = policyOptions();
+    AffineOptions options;  // the defaults: factors only, no residuals or candidate angles
     if (hasPrevious_[slot]) options.snuggleReference = Mat3<double>(previousU_[slot]);
     const AffineDecomposition<Scalar> d = affineDecompose(world[i], options);
     if (d.status == DecomposeStatus::not_finite) {

@@ -314,7 +314,7 @@ template <class Scalar> std::vector<Method<Scalar>> makeMethods(const DataSet<Sc
   auto fromAffine = [](const AffineDecomposition<Scalar>& d) {
     return ItemOut{toD(d.F * d.R), toD(d.U) * diagonal(d.k.x, d.k.y, d.k.z) * glm::transpose(toD(d.U))};
   };
-  ms.push_back({"affine", Kind::polar, "full affineDecompose, default options (T F R U K U^T + residuals + 24 angles)",
+  ms.push_back({"affine", Kind::polar, "affineDecompose, default options = the policies' (no residuals, no candidate angles)",
                 [&m] {
                   for (const auto& x : m) {
                     const AffineDecomposition<Scalar> d = affineDecompose(x);
@@ -325,22 +325,20 @@ template <class Scalar> std::vector<Method<Scalar>> makeMethods(const DataSet<Sc
                   for (std::size_t i = 0; i < m.size(); ++i) out[i] = fromAffine(affineDecompose(m[i]));
                 },
                 {}, {}, {}});
-  AffineOptions factorsOnly;
-  factorsOnly.computeResiduals = false;
-  factorsOnly.candidateAngles = false;
-  ms.push_back({"affine_factors", Kind::polar, "affineDecompose without residuals and candidate angles (the policies' options)",
-                [&m, factorsOnly] {
+  const AffineOptions diagnostics = withDiagnostics();
+  ms.push_back({"affine_diagnostics", Kind::polar, "affineDecompose with withDiagnostics() (+ residuals + 24 angles, what the CLI's decompose asks for)",
+                [&m, diagnostics] {
                   for (const auto& x : m) {
-                    const AffineDecomposition<Scalar> d = affineDecompose(x, factorsOnly);
+                    const AffineDecomposition<Scalar> d = affineDecompose(x, diagnostics);
                     benchmark::DoNotOptimize(d);
                   }
                 },
-                [&m, fromAffine, factorsOnly](std::vector<ItemOut>& out) {
-                  for (std::size_t i = 0; i < m.size(); ++i) out[i] = fromAffine(affineDecompose(m[i], factorsOnly));
+                [&m, fromAffine, diagnostics](std::vector<ItemOut>& out) {
+                  for (std::size_t i = 0; i < m.size(); ++i) out[i] = fromAffine(affineDecompose(m[i], diagnostics));
                 },
                 {}, {}, {}});
 
-  AffineOptions direct = factorsOnly;
+  AffineOptions direct;
   direct.polar.method = PolarMethod::quaternion;
   direct.spectral.method = SpectralMethod::direct;
   ms.push_back({"affine_direct", Kind::polar, "affineDecompose, policies' options, quaternion polar + direct spectral",
@@ -371,16 +369,16 @@ template <class Scalar> std::vector<Method<Scalar>> makeMethods(const DataSet<Sc
     const Mat3<double> qtx = glm::transpose(q) * Mat3<double>(Mat3<Scalar>(m[i]));
     return ItemOut{q, (qtx + glm::transpose(qtx)) * 0.5};
   };
-  ms.push_back({"affine_rebuild", Kind::polar, "affineDecompose (factors only) + recomposeShearFree: the scalar per-node work",
-                [&m, factorsOnly] {
+  ms.push_back({"affine_rebuild", Kind::polar, "affineDecompose (default options) + recomposeShearFree: the scalar per-node work",
+                [&m] {
                   for (const auto& x : m) {
-                    const Mat4<Scalar> r = recomposeShearFree(affineDecompose(x, factorsOnly));
+                    const Mat4<Scalar> r = recomposeShearFree(affineDecompose(x));
                     benchmark::DoNotOptimize(r);
                   }
                 },
-                [&m, fromRebuilt, factorsOnly](std::vector<ItemOut>& out) {
+                [&m, fromRebuilt](std::vector<ItemOut>& out) {
                   for (std::size_t i = 0; i < m.size(); ++i)
-                    out[i] = fromRebuilt(i, recomposeShearFree(affineDecompose(m[i], factorsOnly)));
+                    out[i] = fromRebuilt(i, recomposeShearFree(affineDecompose(m[i])));
                 },
                 {}, {}, {}});
 
@@ -662,6 +660,7 @@ template <class Scalar> void registerMicro(const std::shared_ptr<DataSet<Scalar>
   };
   reg("polar_scaled", [](const Mat4<Scalar>& x) { benchmark::DoNotOptimize(polarDecompose(linearPart(x))); });
   reg("affine", [](const Mat4<Scalar>& x) { benchmark::DoNotOptimize(affineDecompose(x)); });
+  reg("affine_diagnostics", [](const Mat4<Scalar>& x) { benchmark::DoNotOptimize(affineDecompose(x, withDiagnostics())); });
   reg("glm_decompose", [](const Mat4<Scalar>& x) {
     Vec3<Scalar> s, t, k;
     Quat<Scalar> q;

@@ -84,7 +84,7 @@ TEST_CASE("decompose: T(1,2,3) Rz(30) S(2,3,4) gives exactly those parts back, i
 TEST_CASE("decompose --json prints core's own numbers (float, bit-exact)") {
   const Mat4<double> m = trsKnown();
   const auto j = decomposeJson(matrixText(m));
-  const AffineDecomposition<float> d = affineDecompose(Mat4<float>(m));
+  const AffineDecomposition<float> d = affineDecompose(Mat4<float>(m), withDiagnostics());  // as the CLI asks
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) {
       CHECK(j["R"][r][c].get<float>() == d.R[c][r]);

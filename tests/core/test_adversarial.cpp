@@ -150,7 +150,7 @@ template <class Scalar> void runFamilies(int budget) {
     int failures = 0;
     for (int i = 0; i < n; ++i) {
       const Mat4<Scalar> m = fam.make(rnd, i);
-      const AffineDecomposition<Scalar> d = affineDecompose(m);
+      const AffineDecomposition<Scalar> d = affineDecompose(m, withDiagnostics());
       const InvariantReport rep = checkDecomposition(m, d);
       ++st.count;
       ++st.statuses[std::string(toString(d.status))];
@@ -234,7 +234,7 @@ TEST_CASE_TEMPLATE("regression (issue 7, fuzz): a well-conditioned X in the subn
   // rank-deficient fallback runs: status singular, and for det X < 0 also f = +1 with k = -s_min.
   const double tiny = double(std::numeric_limits<Scalar>::denorm_min()) * (1 << 16);
   const Mat4<Scalar> m = affineOf<Scalar>(diag3(1, 2, -3) * tiny, {0, 0, 0});
-  const AffineDecomposition<Scalar> d = affineDecompose(m);
+  const AffineDecomposition<Scalar> d = affineDecompose(m, withDiagnostics());
   CHECK(toString(d.status) == "ok");
   CHECK(d.f == Scalar(-1));
   CHECK(std::min({d.k.x, d.k.y, d.k.z}) >= Scalar(0));
@@ -244,7 +244,7 @@ TEST_CASE("regression (issue 7, fuzz): plain Newton capped on a tiny X reports n
   // Plain Newton halves a 1e26 iterate per step; at the cap Q ~ 1e19, R^T R overflows the residuals
   // in float, and affineDecompose demotes the finite input to not_finite.
   const Mat4<float> m = affineOf<float>(diag3(7e-26, 2e-27, 6e-26), {0, 0, 0});
-  AffineOptions options;
+  AffineOptions options = withDiagnostics();
   options.polar.method = PolarMethod::newton;
   const AffineDecomposition<float> d = affineDecompose(m, options);
   CHECK(toString(d.status) == "not_converged");
@@ -260,7 +260,7 @@ TEST_CASE("regression (issue 7, fuzz): the rank-deficient path reconstructs X to
   int singular = 0;
   for (int i = 0; i < 2000; ++i) {
     const Mat4<double> m = affineOf<double>(rnd.rotationMatrix() * diag3(1, 1e-6, 0) * rnd.rotationMatrix(), {0, 0, 0});
-    const AffineDecomposition<double> d = affineDecompose(m);
+    const AffineDecomposition<double> d = affineDecompose(m, withDiagnostics());
     if (d.status != DecomposeStatus::singular) continue;
     ++singular;
     const Mat3<double> rebuilt = d.F * d.R * d.U * d.K * d.Ut;
@@ -292,7 +292,7 @@ TEST_CASE("regression (issue 7, fuzz): a nearly rank-1 X with kappa_F ~ 1e12 kee
   // eps kappa ~ 2e-4: the hand is determined), yet status ok with f = -1 and k = -7.6e185 (S not PSD).
   // The cofactor inverse/determinant of a nearly rank-1 matrix errs by ~eps ||X||^3, not eps ||X|| ||adj X||.
   const Mat4<double> m = nearlyRankOneFuzzMatrix();
-  const AffineDecomposition<double> d = affineDecompose(m);
+  const AffineDecomposition<double> d = affineDecompose(m, withDiagnostics());
   // The hand must be right whichever path decides it (pivoted inverse; indefinite-stretch recovery).
   CHECK(d.f == 1.0);
   CHECK(std::min({d.k.x, d.k.y, d.k.z}) >= 0.0);
@@ -305,7 +305,7 @@ TEST_CASE("regression (issue 7, fuzz): a nearly rank-1 X with kappa_F ~ 1e12 kee
 // nearly rank-1 X, its det sign came out wrong and the matrix was misjudged.
 TEST_CASE("regression (issue 7, fuzz): the nearly rank-1 X above is ok, not singular") {
   const Mat4<double> m = nearlyRankOneFuzzMatrix();
-  CHECK(toString(affineDecompose(m).status) == "ok");
+  CHECK(toString(affineDecompose(m, withDiagnostics()).status) == "ok");
 }
 
 // Found by skewlab_fuzz_decompose (the checker's SVD-based kappa_F): a mirrored, nearly rank-1 X with
@@ -321,7 +321,7 @@ TEST_CASE("regression (issue 7, fuzz): the rank-deficient path keeps the hand of
   Mat4<double> m;
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r) m[c][r] = v[c * 4 + r];
-  const AffineDecomposition<double> d = affineDecompose(m);
+  const AffineDecomposition<double> d = affineDecompose(m, withDiagnostics());
   const InvariantReport rep = checkDecomposition(m, d);
   CHECK(rep.det < 0);
   CHECK(d.f == -1.0);
@@ -345,7 +345,7 @@ TEST_CASE("regression (issue 7, fuzz): plain Newton on a nearly rank-1 X at scal
   m[1][1] = -0x1.ddddddd48ddddp+478;
   m[2][2] = -0x1.ddddddfdd0007p+478;
   m[3][0] = 0x0.00000000000ffp-1022;
-  AffineOptions options;
+  AffineOptions options = withDiagnostics();
   options.polar.method = PolarMethod::newton;
   options.spectral.method = SpectralMethod::qr;
   options.spectral.qrShift = false;
@@ -379,7 +379,7 @@ TEST_CASE("regression (fuzz, CI): shifted QR on a graded S converges to non-nega
                               0x0.1210013p-1022,        0x1.a0000000003p+936,    0x1.a7a7d7a7a7a7ap+936,
                               0x0.00000007a7a7ap-1022,  0.0,                     0.0};
   const Mat4<double> m = affineFromColumns(entries);
-  AffineOptions options;
+  AffineOptions options = withDiagnostics();
   options.spectral.method = SpectralMethod::qr;
   options.snuggleReference = glm::mat3_cast(glm::normalize(Quat<double>(1, 1, 1, 1)));
   const AffineDecomposition<double> d = affineDecompose(m, options);
@@ -389,7 +389,7 @@ TEST_CASE("regression (fuzz, CI): shifted QR on a graded S converges to non-nega
   CHECK(d.spectralIterations < options.spectral.maxIterations);
   CHECK(rep.violation == nullptr);
   // The default (Jacobi) route gives the same stretch factors: the two spectral methods cross-check.
-  const AffineDecomposition<double> viaJacobi = affineDecompose(m);
+  const AffineDecomposition<double> viaJacobi = affineDecompose(m, withDiagnostics());
   std::array<double, 3> kq{d.k.x, d.k.y, d.k.z}, kj{viaJacobi.k.x, viaJacobi.k.y, viaJacobi.k.z};
   std::sort(kq.begin(), kq.end());
   std::sort(kj.begin(), kj.end());
@@ -407,7 +407,7 @@ TEST_CASE("regression (fuzz): unshifted QR on an S with subnormal entries recons
                               0x1.c1c1c1c161616p-574,  0x1.c1c1c1cp-574,        -0x1.c1c1c1c1c1c1cp+466,
                               0x0.0002c00ddddddp-1022, 0x1.2010062p-541,        0x0.0000000ddddddp-1022};
   const Mat4<double> m = affineFromColumns(entries);
-  AffineOptions options;
+  AffineOptions options = withDiagnostics();
   options.polar.method = PolarMethod::newton;
   options.spectral.method = SpectralMethod::qr;
   options.spectral.qrShift = false;

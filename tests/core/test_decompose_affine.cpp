@@ -235,17 +235,14 @@ TEST_CASE_TEMPLATE("temporal snuggle is continuous along sweeps; identity snuggl
   }
 }
 
-TEST_CASE_TEMPLATE("affineDecompose options: residuals and candidate angles off change nothing else", Scalar, float,
-                   double) {
+TEST_CASE_TEMPLATE("affineDecompose options: the default leaves out residuals and candidate angles, and changes nothing else",
+                   Scalar, float, double) {
   Random rnd(5150);
-  AffineOptions lean;
-  lean.computeResiduals = false;
-  lean.candidateAngles = false;
   for (int i = 0; i < 500; ++i) {
     Mat4<double> m(rnd.rotationMatrix() * diag3(rnd.logScale(), rnd.logScale(), -rnd.logScale()) * rnd.shear());
     m[3] = Vec4<double>(rnd.uniform(-5, 5), rnd.uniform(-5, 5), rnd.uniform(-5, 5), 1);
-    const AffineDecomposition<Scalar> full = affineDecompose(Mat4<Scalar>(m));
-    const AffineDecomposition<Scalar> d = affineDecompose(Mat4<Scalar>(m), lean);
+    const AffineDecomposition<Scalar> full = affineDecompose(Mat4<Scalar>(m), withDiagnostics());
+    const AffineDecomposition<Scalar> d = affineDecompose(Mat4<Scalar>(m));
     CHECK((d.status == full.status));
     CHECK(d.t == full.t);
     CHECK(d.Q == full.Q);

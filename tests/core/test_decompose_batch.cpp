@@ -191,7 +191,7 @@ TEST_CASE("batch, SIMD kernels (AVX2, AVX-512): agree with the scalar path on ra
   double worstQ = 0, worstRebuild = 0, worstU = 0, worstK = 0;
   int ties = 0, statusMismatch = 0, signMismatch = 0, degenerateNotScalar = 0, compared = 0;
   for (std::size_t i = 0; i < in.size(); ++i) {
-    const AffineDecomposition<float> d = affineDecompose(in[i], batchMethods());
+    const AffineDecomposition<float> d = affineDecompose(in[i], withDiagnostics(batchMethods()));
     if (vec.status[i] != d.status) {
       ++statusMismatch;
       MESSAGE("status mismatch at " << i << ": batch " << std::string(toString(vec.status[i])) << ", scalar " << std::string(toString(d.status)) << " polar it " << d.polarIterations << " sweeps " << d.spectralIterations << " k " << d.k.x << " " << d.k.y << " " << d.k.z);

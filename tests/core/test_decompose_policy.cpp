@@ -287,7 +287,7 @@ TEST_CASE("decompose policy, automatic (SIMD) kernel: each node within the batch
       continue;
     }
     ++rebuilt;
-    const AffineDecomposition<float> d = affineDecompose(product, batchMethods());
+    const AffineDecomposition<float> d = affineDecompose(product, withDiagnostics(batchMethods()));
     std::array<double, kSnuggleCandidateCount> angles{};
     for (int c = 0; c < kSnuggleCandidateCount; ++c) angles[static_cast<std::size_t>(c)] = d.snuggleCandidateAnglesRad[static_cast<std::size_t>(c)];
     std::sort(angles.begin(), angles.end());

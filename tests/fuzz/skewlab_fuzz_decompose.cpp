@@ -49,10 +49,8 @@ template <class Scalar>
 // The batch path on m: every available kernel, m alone (lane 0) and m at lane `slot` of a batch of
 // identities (so that over the inputs it sits in every lane position of a step and in tails).
 template <class Scalar> void runBatch(const Mat4<Scalar>& m, std::size_t slot) {
-  AffineOptions factorsOnly;  // what the batch computes (batch.cpp): no residuals, no candidate angles
-  factorsOnly.computeResiduals = false;
-  factorsOnly.candidateAngles = false;
-  const DecomposeStatus scalarStatus = affineDecompose(m, factorsOnly).status;
+  // The default options are what the batch computes (batch.cpp): no residuals, no candidate angles.
+  const DecomposeStatus scalarStatus = affineDecompose(m).status;
   for (const BatchKernel kernel : {BatchKernel::scalar, BatchKernel::avx2, BatchKernel::avx512}) {
     if (!batchKernelAvailable(kernel)) continue;
     const char* name = kernel == BatchKernel::scalar ? "batch scalar" : kernel == BatchKernel::avx2 ? "batch avx2" : "batch avx512";
@@ -124,7 +122,7 @@ void run(const std::uint8_t* data, std::size_t size, bool raw, int lowRank, cons
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const std::uint8_t mode = data[0];
-  AffineOptions options;
+  AffineOptions options = withDiagnostics();  // checkDecomposition holds the residuals and angles too
   if (mode & 4) options.polar.method = PolarMethod::newton;
   if (mode & 8) options.spectral.method = SpectralMethod::qr;
   if (mode & 16) options.spectral.qrShift = false;
