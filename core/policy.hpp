@@ -1,10 +1,14 @@
 #pragma once
 // Inheritance policies: how a node's world transform follows from its parent's.
 //
-// A policy is one class that evaluates a whole hierarchy in a single front-to-back pass (parents
-// come before children, see hierarchy.hpp), so the cost is O(N) and the virtual call happens once
-// per evaluation, not per node. Adding a policy means adding one file under core/policies/ and one
-// row in core/policies/registry.cpp; no other policy changes.
+// A policy is one class that evaluates a whole hierarchy in one call, each node after its parent
+// (parents come before children, see hierarchy.hpp): most in a single front-to-back pass, the
+// decompose policy level by level (every node of one depth, then the next), so that one level's
+// products go through the batch together. The cost is O(N) and the virtual call happens once per
+// evaluation, not per node. Adding a policy means adding its header and source under
+// core/policies/, one row in core/policies/registry.cpp's table (whose size is deduced), and the
+// Chinese of its summary (and of a new family's name) as rows of app/text/core_text_zh.def, which
+// tests/text/core_text_test.cpp requires; no other policy changes.
 #include "hierarchy.hpp"
 
 #include <memory>

@@ -49,10 +49,8 @@ constexpr std::string_view kBlenderSource =
 constexpr std::string_view kFbxSource =
     "FBX SDK FbxTransform::EInheritType; evaluation: ufbx/ufbx ufbx.c ufbxi_update_node";
 
-constexpr std::size_t kRows = 15;
-
-const std::array<PolicyRow, kRows>& rows() {
-  static const std::array<PolicyRow, kRows> table{
+const auto& rows() {
+  static const auto table = std::to_array<PolicyRow>({
       row<MatrixChainPolicy>({"M_world = M_parent * T R S; a non-uniform parent scale skews rotated children", kText,
                               "the matrix chain (the text's problem)", "W = P · T(t) R S",
                               "core/policies/chain.cpp MatrixChainPolicy::evaluateInto"}),
@@ -107,7 +105,7 @@ const std::array<PolicyRow, kRows>& rows() {
            "Unreal", "FTransform * FTransform",
            "scales ≥ 0: W = T(P·t) · R_P R · diag(s_P ⊙ s); any < 0: R_W re-extracted from sign-fixed unit columns of P·T(t)RS",
            "Unreal Engine TTransform::Multiply (TransformNonVectorized.h), documented behaviour; source not public"}),
-  };
+  });
   return table;
 }
 
