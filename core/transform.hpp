@@ -23,8 +23,7 @@ using Transform = TransformT<float>;
 
 /// A quaternion's components as an array, {w, x, y, z}: the way to loop over them.
 /// Never index a glm::qua itself: its operator[] is (&x)[i], pointer arithmetic beyond one member,
-/// which GCC 12 -O3 -DNDEBUG miscompiled here (a loop over q[i] compared only part of the quaternion;
-/// found when the scene saver picked a rounding 4.5 eps away that -O2 rejected).
+/// which the optimiser may assume never reaches the other members (docs/notes.md, 2026-12-18).
 template <class Scalar> std::array<Scalar, 4> quatComponents(const Quat<Scalar>& q) { return {q.w, q.x, q.y, q.z}; }
 
 /// Translation matrix T(p).
@@ -81,7 +80,7 @@ template <class Scalar> Vec3<Scalar> eulerXYZFromQuat(const Quat<Scalar>& q) {
   // R = Rz Ry Rx has r[0][2] = -sin(y) (column 0, row 2).
   const Scalar sy = glm::clamp(-r[0][2], Scalar(-1), Scalar(1));
   // atan2 of sin y against cos y = |column 0's first two rows|, not asin(sin y): asin amplifies the
-  // rounding of sin y by 1 / cos y near gimbal lock (91 degrees came back as 89.0003 in float).
+  // rounding of sin y by 1 / cos y near gimbal lock.
   const Scalar y = std::atan2(sy, std::hypot(r[0][0], r[0][1]));
   if (std::abs(sy) < Scalar(1) - Scalar(16) * std::numeric_limits<Scalar>::epsilon()) {
     const Scalar x = std::atan2(r[1][2], r[2][2]);

@@ -399,15 +399,14 @@ Json floatArray(const Vec3<float>& v) { return Json::array({floatNumber(v.x), fl
 
 // The "euler_deg" to save for a node whose rotation is held as the float quaternion q: q's Euler
 // angles, written with the fewest decimals that give q back.
-//  * The angles are extracted in double. Near gimbal lock x and z are ill-conditioned (only x +- z is
-//    well determined) and the float extraction was off by ~3e-6 rad: [1, 91, 36] came back with the
-//    quaternion 1.3e-6 away (found by skewlab_fuzz_scene_json in CI).
+//  * The angles are extracted in double: near gimbal lock x and z are ill-conditioned (only x +- z is
+//    well determined), and an extraction in float is not accurate enough to give q back.
 //  * The exact angles of a float quaternion are noisy decimals (38 -> 37.9999996), so the text is the
 //    shortest rounding, 0 to 6 decimals for all three, whose reload (quatFromEulerDegrees) is within
 //    4 float eps of q (up to sign); failing that, the float nearest each exact angle. 4 eps: that
 //    fallback itself is within ~2 eps (each angle's float rounding, <= 5.4e-6 deg, moves q by
 //    <= 0.4 eps, and q is rounded once), so a shorter text is taken only when it is as faithful up
-//    to 2 eps. (The old rule, always 4 decimals, moved q by up to 1.3e-6 = 11 eps.)
+//    to 2 eps.
 //  * -0 is written as 0.
 Vec3<float> savedEulerDegrees(const Quat<float>& q) {
   const Vec3<double> exact = eulerXYZFromQuat(Quat<double>(q));

@@ -202,8 +202,8 @@ std::string cpuModel() {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Timing: each method runs over the whole array, reps times, methods interleaved round-robin so
-// slow drifts of a shared machine hit every method alike; the median is reported.
+// Timing: each method runs over the whole array, reps times back to back after a warm-up run of its
+// own (see runDecompositions); the median is reported.
 
 template <class F> double seconds(F&& f) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -497,9 +497,8 @@ void runDecompositions(const DataSet<Scalar>& data, int reps, const std::string&
     return m.name.find(filter) == std::string::npos && m.name != "glm_decompose" && m.name != "eigen_svd_polar";
   });
   // Each method's repetitions run back to back, after a warm-up run of its own: the speed of a
-  // method depends on what ran just before it on this CPU (glm::decompose in float measured 65 ns
-  // after the AVX-512 kernel, 103 ns after Eigen and 189-264 ns after the AVX2 kernel when the
-  // methods were interleaved), so a method is timed only after itself.
+  // method depends on what ran just before it on this CPU (docs/notes.md, 2026-12-18), so a method
+  // is timed only after itself.
   for (auto& method : ms) {
     method.runAll();  // warm-up: page in the data and the code, and leave the CPU in this method's state
     for (int r = 0; r < reps; ++r) method.times.push_back(seconds(method.runAll));
