@@ -1,7 +1,7 @@
 #pragma once
 // Shared helpers for skewlab's tests (core, CLI and the fuzz checker): the one seeded random source,
 // the one eps, Frobenius norm and finiteness test. Written with glm only, independently of core's
-// own numerical helpers (core/decompose/matrix_util.hpp), so a test never checks core against itself.
+// own numerical helpers (core/decompose/detail/matrix_util.hpp), so a test never checks core against itself.
 #include <skewlab/hierarchy.hpp>
 #include <skewlab/transform.hpp>
 
