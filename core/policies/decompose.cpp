@@ -1,7 +1,8 @@
 // Multiply-then-decompose inheritance: identity-referenced and temporal snuggle.
 #include "decompose.hpp"
 
-#include "../decompose/matrix_util.hpp"
+#include "../decompose/detail/matrix_util.hpp"
+#include "../decompose/detail/tolerances.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -9,7 +10,7 @@
 namespace skewlab {
 
 template <class Scalar> bool hasNonUniformScale(const Mat4<Scalar>& world) {
-  using namespace decompose_detail;
+  using namespace detail;
   const Mat3<Scalar> l = linearPart(world);
   // Normalise first (exact powers of two) unless the entries are in the range where that changes
   // nothing: the Gram matrix of a 1e30-scaled float matrix overflows. The test is scale-invariant.
@@ -20,18 +21,10 @@ template <class Scalar> bool hasNonUniformScale(const Mat4<Scalar>& world) {
   const Mat3<Scalar> gram = glm::transpose(ln) * ln;
   const Scalar mean = (gram[0][0] + gram[1][1] + gram[2][2]) / Scalar(3);
   const Scalar deviation = frobeniusNorm(gram - Mat3<Scalar>(mean));
-  return !(deviation <= Scalar(128) * std::numeric_limits<Scalar>::epsilon() * mean);
+  return !(deviation <= Scalar(kUniformScaleEps) * std::numeric_limits<Scalar>::epsilon() * mean);
 }
 
 namespace {
-
-// What the policies need from affineDecompose: the factors, not the explorer's diagnostics.
-AffineOptions policyOptions() {
-  AffineOptions options;
-  options.computeResiduals = false;
-  options.candidateAngles = false;
-  return options;
-}
 
 // hasNonUniformScale(world[parent]), computed once per parent and cached in `scaleClass`
 // (0 = not yet known). The parent's world must be final.
@@ -119,7 +112,7 @@ void TemporalDecomposePolicy<Scalar>::evaluateInto(const HierarchyT<Scalar>& h, 
       hasPrevious_[slot] = 0;
       continue;
     }
-    AffineOptions options = policyOptions();
+    AffineOptions options;  // the defaults: factors only, no residuals or candidate angles
     if (hasPrevious_[slot]) options.snuggleReference = Mat3<double>(previousU_[slot]);
     const AffineDecomposition<Scalar> d = affineDecompose(world[i], options);
     if (d.status == DecomposeStatus::not_finite) {

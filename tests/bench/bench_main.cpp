@@ -202,8 +202,8 @@ std::string cpuModel() {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Timing: each method runs over the whole array, reps times, methods interleaved round-robin so
-// slow drifts of a shared machine hit every method alike; the median is reported.
+// Timing: each method runs over the whole array, reps times back to back after a warm-up run of its
+// own (see runDecompositions); the median is reported.
 
 template <class F> double seconds(F&& f) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -314,7 +314,7 @@ template <class Scalar> std::vector<Method<Scalar>> makeMethods(const DataSet<Sc
   auto fromAffine = [](const AffineDecomposition<Scalar>& d) {
     return ItemOut{toD(d.F * d.R), toD(d.U) * diagonal(d.k.x, d.k.y, d.k.z) * glm::transpose(toD(d.U))};
   };
-  ms.push_back({"affine", Kind::polar, "full affineDecompose, default options (T F R U K U^T + residuals + 24 angles)",
+  ms.push_back({"affine", Kind::polar, "affineDecompose, default options = the policies' (no residuals, no candidate angles)",
                 [&m] {
                   for (const auto& x : m) {
                     const AffineDecomposition<Scalar> d = affineDecompose(x);
@@ -325,22 +325,20 @@ template <class Scalar> std::vector<Method<Scalar>> makeMethods(const DataSet<Sc
                   for (std::size_t i = 0; i < m.size(); ++i) out[i] = fromAffine(affineDecompose(m[i]));
                 },
                 {}, {}, {}});
-  AffineOptions factorsOnly;
-  factorsOnly.computeResiduals = false;
-  factorsOnly.candidateAngles = false;
-  ms.push_back({"affine_factors", Kind::polar, "affineDecompose without residuals and candidate angles (the policies' options)",
-                [&m, factorsOnly] {
+  const AffineOptions diagnostics = withDiagnostics();
+  ms.push_back({"affine_diagnostics", Kind::polar, "affineDecompose with withDiagnostics() (+ residuals + 24 angles, what the CLI's decompose asks for)",
+                [&m, diagnostics] {
                   for (const auto& x : m) {
-                    const AffineDecomposition<Scalar> d = affineDecompose(x, factorsOnly);
+                    const AffineDecomposition<Scalar> d = affineDecompose(x, diagnostics);
                     benchmark::DoNotOptimize(d);
                   }
                 },
-                [&m, fromAffine, factorsOnly](std::vector<ItemOut>& out) {
-                  for (std::size_t i = 0; i < m.size(); ++i) out[i] = fromAffine(affineDecompose(m[i], factorsOnly));
+                [&m, fromAffine, diagnostics](std::vector<ItemOut>& out) {
+                  for (std::size_t i = 0; i < m.size(); ++i) out[i] = fromAffine(affineDecompose(m[i], diagnostics));
                 },
                 {}, {}, {}});
 
-  AffineOptions direct = factorsOnly;
+  AffineOptions direct;
   direct.polar.method = PolarMethod::quaternion;
   direct.spectral.method = SpectralMethod::direct;
   ms.push_back({"affine_direct", Kind::polar, "affineDecompose, policies' options, quaternion polar + direct spectral",
@@ -371,16 +369,16 @@ template <class Scalar> std::vector<Method<Scalar>> makeMethods(const DataSet<Sc
     const Mat3<double> qtx = glm::transpose(q) * Mat3<double>(Mat3<Scalar>(m[i]));
     return ItemOut{q, (qtx + glm::transpose(qtx)) * 0.5};
   };
-  ms.push_back({"affine_rebuild", Kind::polar, "affineDecompose (factors only) + recomposeShearFree: the scalar per-node work",
-                [&m, factorsOnly] {
+  ms.push_back({"affine_rebuild", Kind::polar, "affineDecompose (default options) + recomposeShearFree: the scalar per-node work",
+                [&m] {
                   for (const auto& x : m) {
-                    const Mat4<Scalar> r = recomposeShearFree(affineDecompose(x, factorsOnly));
+                    const Mat4<Scalar> r = recomposeShearFree(affineDecompose(x));
                     benchmark::DoNotOptimize(r);
                   }
                 },
-                [&m, fromRebuilt, factorsOnly](std::vector<ItemOut>& out) {
+                [&m, fromRebuilt](std::vector<ItemOut>& out) {
                   for (std::size_t i = 0; i < m.size(); ++i)
-                    out[i] = fromRebuilt(i, recomposeShearFree(affineDecompose(m[i], factorsOnly)));
+                    out[i] = fromRebuilt(i, recomposeShearFree(affineDecompose(m[i])));
                 },
                 {}, {}, {}});
 
@@ -499,9 +497,8 @@ void runDecompositions(const DataSet<Scalar>& data, int reps, const std::string&
     return m.name.find(filter) == std::string::npos && m.name != "glm_decompose" && m.name != "eigen_svd_polar";
   });
   // Each method's repetitions run back to back, after a warm-up run of its own: the speed of a
-  // method depends on what ran just before it on this CPU (glm::decompose in float measured 65 ns
-  // after the AVX-512 kernel, 103 ns after Eigen and 189-264 ns after the AVX2 kernel when the
-  // methods were interleaved), so a method is timed only after itself.
+  // method depends on what ran just before it on this CPU (docs/notes.md, 2026-12-18), so a method
+  // is timed only after itself.
   for (auto& method : ms) {
     method.runAll();  // warm-up: page in the data and the code, and leave the CPU in this method's state
     for (int r = 0; r < reps; ++r) method.times.push_back(seconds(method.runAll));
@@ -662,6 +659,7 @@ template <class Scalar> void registerMicro(const std::shared_ptr<DataSet<Scalar>
   };
   reg("polar_scaled", [](const Mat4<Scalar>& x) { benchmark::DoNotOptimize(polarDecompose(linearPart(x))); });
   reg("affine", [](const Mat4<Scalar>& x) { benchmark::DoNotOptimize(affineDecompose(x)); });
+  reg("affine_diagnostics", [](const Mat4<Scalar>& x) { benchmark::DoNotOptimize(affineDecompose(x, withDiagnostics())); });
   reg("glm_decompose", [](const Mat4<Scalar>& x) {
     Vec3<Scalar> s, t, k;
     Quat<Scalar> q;
