@@ -7,9 +7,11 @@
 #include "gui/app_state.hpp"
 #include "gui/lessons/lesson.hpp"
 #include "gui/lessons/snuggle_rows.hpp"
+#include "render/factor_chain_caption.hpp"
 #include "text/catalogue.hpp"
 
 #include <skewlab/decompose/snuggle.hpp>
+#include <skewlab/factor_chain.hpp>
 #include <skewlab/policy.hpp>
 #include <skewlab/scene.hpp>
 
@@ -164,5 +166,34 @@ TEST_CASE("app evaluation: node inherit applied when the policy accepts it, igno
     const std::vector<std::string_view> views(applied.begin(), applied.end());
     policy->setNodeInherit(views);
     CHECK(state.allWorlds[i].world == policy->evaluate(abc.hierarchy).world);
+  }
+}
+
+TEST_CASE("factor-chain lesson: the app's caption and chain line show core's step at fractional t") {
+  // Core's factorChainFrame: at lesson time t the transition under way is step ceil(t) (at least 1),
+  // so t = 2.5 is half-way to S ("step 3/5: U·K·Uᵀ = S"), 4.999 almost at M and 5 at M.
+  gui::AppState state = gui::makeInitialState(*makePreset("abc"));
+  REQUIRE(openLesson(state, "factor-chain"));
+  gui::evaluate(state);
+  REQUIRE(state.lessons.valid);
+  const LessonInfo* lesson = findLesson("factor-chain");
+  REQUIRE(lesson != nullptr);
+  const std::string& node = state.scene.hierarchy[state.selected].name;
+  for (const std::pair<float, int>& at : {std::pair{2.5f, 3}, std::pair{4.999f, 5}, std::pair{5.0f, 5}}) {
+    // Plain variables, not a structured binding: CAPTURE's lambda cannot capture one in clang 14.
+    const float t = at.first;
+    const int step = at.second;
+    CAPTURE(t);
+    REQUIRE(factorChainAt(state.lessons.decomposition, t).step == step);  // core's rule, as documented
+    state.chain.t = t;
+    const LessonView view = lesson->describeView(state);
+    REQUIRE(view.panels.size() == 1);
+    const render::FrameDesc& f = view.panels.front();
+    CHECK(f.caption == render::factorChainCaption(node, step));
+    const std::string shown = "step " + std::to_string(step) + "/" + std::to_string(kFactorChainSteps) + ": " +
+                              std::string(kFactorChainFormulas[static_cast<std::size_t>(step)]);
+    CHECK_MESSAGE(f.caption.ends_with(shown), f.caption);
+    REQUIRE(!f.panelLines.empty());
+    CHECK(f.panelLines.front() == render::factorChainLine(step));
   }
 }

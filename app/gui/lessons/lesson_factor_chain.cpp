@@ -110,14 +110,16 @@ LessonView factorChainView(const AppState& s) {
   const auto& node = s.scene.hierarchy[s.selected];
   const AffineDecomposition<float>& d = s.lessons.decomposition;
   const float t = std::clamp(s.chain.t, 0.0f, static_cast<float>(kFactorChainSteps));
-  const int previous = std::clamp(static_cast<int>(std::ceil(t - 1e-4f)) - 1, 0, kFactorChainSteps);
-  const int current = static_cast<int>(std::floor(t + 1e-4f));
+  // Core's step: the transition under way at t (ceil(t), at least 1) and the stage it starts from.
+  const int current = factorChainAt(d, t).step;
+  const int previous = current - 1;
   render::FrameDesc f;
   if (t > 1e-4f)
     f.nodes.push_back(viewNode(std::string(factorChainStep(previous).formula),
                                factorChainMatrix(d, static_cast<float>(previous)), node.shape, s.selected, true));
   f.nodes.push_back(viewNode(node.name, factorChainMatrix(d, t), node.shape, s.selected, false));
-  // The caption and the chain line are the ones `skewlab render --lesson factor-chain` draws.
+  // The caption and the chain line: render's builders with core's step, as `skewlab render
+  // --lesson factor-chain --at t` draws them.
   f.caption = render::factorChainCaption(node.name, current);
   f.panelLines.push_back(render::factorChainLine(current));
   f.panelLines.push_back(trf(TextId::view_factor_chain_factors, text::formatShown("%.3f", d.k.x).c_str(),
