@@ -92,16 +92,19 @@ void evaluate(AppState& state) {
   if (!l.valid) return;
   const Mat4<float>& m = state.world.world[static_cast<std::size_t>(state.selected)];
   l.decomposition = affineDecompose(m);
-  PolarOptions plain{PolarMethod::newton, 20, true}, scaled{PolarMethod::scaled, 20, true};
+  PolarOptions plain, scaled;  // core's iteration cap (PolarOptions::maxIterations)
+  plain.method = PolarMethod::newton;
+  scaled.method = PolarMethod::scaled;
+  plain.keepIterates = scaled.keepIterates = true;
   l.polarPlain = polarDecompose(linearPart(m), plain);
   l.polarScaled = polarDecompose(linearPart(m), scaled);
   AffineOptions options;
   SnuggleState& sn = state.snuggle;
-  if (sn.previousUNode != state.selected) sn.previousU.reset();  // a new selection starts from I
-  if (sn.previousFrameReference && sn.previousU) options.snuggleReference = Mat3<double>(*sn.previousU);
+  if (sn.previousUNode != state.selected) sn.history.reset();  // a new selection starts from I
+  if (sn.previousFrameReference) options.snuggleReference = sn.history.reference();
   l.snuggled = affineDecompose(m, options);
   l.shearFree = recomposeShearFree(l.snuggled);
-  sn.previousU = l.snuggled.U;
+  sn.history.record(l.snuggled);  // core's rule: a not_finite result leaves no reference
   sn.previousUNode = state.selected;
 }
 
@@ -121,7 +124,7 @@ void replaceScene(AppState& state, Scene scene, std::filesystem::path path) {
   state.selected = n == 0 ? kNoParent : std::min<NodeIndex>(1, n - 1);
   state.chain = {};
   state.polar = {};
-  state.snuggle.previousU.reset();
+  state.snuggle.history.reset();
   if (state.policyObject) state.policyObject->reset();
   if (state.comparePolicyObject) state.comparePolicyObject->reset();
   state.evaluated.valid = false;  // the policies forgot their state: evaluate afresh
@@ -156,7 +159,7 @@ void afterStructureChange(AppState& state) {
   if (state.policyObject) state.policyObject->reset();
   if (state.comparePolicyObject) state.comparePolicyObject->reset();
   state.evaluated.valid = false;
-  state.snuggle.previousU.reset();
+  state.snuggle.history.reset();
   state.dirty = true;
 }
 }  // namespace

@@ -4,6 +4,7 @@
 // It does: hold the scene, selection, policy choice, lesson state and the per-frame core results
 // (world matrices from core policies). It does NOT draw, read input or talk to GL.
 #include <skewlab/decompose/affine.hpp>
+#include <skewlab/policies/decompose.hpp>
 #include <skewlab/policy.hpp>
 #include <skewlab/scene.hpp>
 
@@ -32,7 +33,7 @@ struct PolarState {
 
 struct SnuggleState {
   bool previousFrameReference = false;  // false: snuggle towards I (Shoemake)
-  std::optional<Mat3<float>> previousU;  // the last frame's chosen U (for the temporal variant)
+  TemporalSnuggle<float> history;         // core's: the last frame's chosen U (for the temporal variant)
   NodeIndex previousUNode = kNoParent;   // whose U that is: another node's U is no reference
 };
 

@@ -100,10 +100,7 @@ template <class Scalar>
 void TemporalDecomposePolicy<Scalar>::evaluateInto(const HierarchyT<Scalar>& h, std::span<Mat4<Scalar>> world) {
   assert(world.size() == static_cast<std::size_t>(h.size()));
   const auto n = static_cast<std::size_t>(h.size());
-  if (previousU_.size() != n) {  // a different scene (or the first call): no valid history
-    previousU_.assign(n, Mat3<Scalar>(Scalar(1)));
-    hasPrevious_.assign(n, 0);
-  }
+  if (history_.size() != n) history_.assign(n, {});  // a different scene (or the first call): no valid history
   scaleClass_.assign(n, 0);
   for (NodeIndex i = 0; i < h.size(); ++i) {
     const auto& node = h[i];
@@ -111,31 +108,24 @@ void TemporalDecomposePolicy<Scalar>::evaluateInto(const HierarchyT<Scalar>& h, 
     const auto slot = static_cast<std::size_t>(i);
     if (node.parent == kNoParent) {
       world[i] = local;
-      hasPrevious_[slot] = 0;
+      history_[slot].reset();
       continue;
     }
     world[i] = world[node.parent] * local;
     if (!parentNonUniform<Scalar>(node.parent, world, scaleClass_)) {
-      hasPrevious_[slot] = 0;
+      history_[slot].reset();
       continue;
     }
     AffineOptions options = policyOptions();
-    if (hasPrevious_[slot]) options.snuggleReference = Mat3<double>(previousU_[slot]);
+    options.snuggleReference = history_[slot].reference();
     const AffineDecomposition<Scalar> d = affineDecompose(world[i], options);
-    if (d.status == DecomposeStatus::not_finite) {
-      hasPrevious_[slot] = 0;
-      continue;
-    }
+    history_[slot].record(d);
+    if (d.status == DecomposeStatus::not_finite) continue;  // kept as is
     world[i] = recomposeShearFree(d);
-    previousU_[slot] = d.U;
-    hasPrevious_[slot] = 1;
   }
 }
 
-template <class Scalar> void TemporalDecomposePolicy<Scalar>::reset() {
-  previousU_.clear();
-  hasPrevious_.clear();
-}
+template <class Scalar> void TemporalDecomposePolicy<Scalar>::reset() { history_.clear(); }
 
 template bool hasNonUniformScale(const Mat4<float>&);
 template bool hasNonUniformScale(const Mat4<double>&);

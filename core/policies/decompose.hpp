@@ -8,6 +8,7 @@
 #include "../decompose/affine.hpp"
 #include "../decompose/batch.hpp"
 
+#include <optional>
 #include <vector>
 
 namespace skewlab {
@@ -55,6 +56,28 @@ template <class Scalar> class DecomposePolicy final : public InheritancePolicy<S
   std::vector<Mat4<Scalar>> products_;   // their products, rebuilt in place
 };
 
+/// One node's temporal-snuggle history, the one rule TemporalDecomposePolicy keeps per node and the
+/// app's Snuggle lesson keeps for the selected node: the snuggle reference for the next decomposition
+/// is the previous decomposition's U; there is none (identity) at the start, after reset(), and after
+/// a decomposition that came out not_finite (its U is nothing to follow).
+template <class Scalar> class TemporalSnuggle {
+ public:
+  /// AffineOptions::snuggleReference for the next decomposition (nullopt: identity).
+  std::optional<Mat3<double>> reference() const {
+    return hasPrevious_ ? std::optional<Mat3<double>>(Mat3<double>(previousU_)) : std::nullopt;
+  }
+  /// After decomposing: d's U is the next reference, or there is none when d is not_finite.
+  void record(const AffineDecomposition<Scalar>& d) {
+    hasPrevious_ = d.status != DecomposeStatus::not_finite;
+    if (hasPrevious_) previousU_ = d.U;
+  }
+  void reset() { hasPrevious_ = false; }
+
+ private:
+  Mat3<Scalar> previousU_{Scalar(1)};
+  bool hasPrevious_ = false;
+};
+
 /// As DecomposePolicy, but each node's snuggle reference is its own stretch rotation U from the
 /// previous evaluation, so U (and which stretch goes on which axis) changes continuously while the
 /// scene is animated. State: one U per node index, valid only if that node was decomposed in the
@@ -69,8 +92,7 @@ template <class Scalar> class TemporalDecomposePolicy final : public Inheritance
   void reset() override;
 
  private:
-  std::vector<Mat3<Scalar>> previousU_;
-  std::vector<char> hasPrevious_;  // char, not bool: a plain per-node flag array
+  std::vector<TemporalSnuggle<Scalar>> history_;  // per node index
   std::vector<signed char> scaleClass_;  // scratch, as DecomposePolicy's
 };
 

@@ -15,6 +15,7 @@
 #include <skewlab/policy.hpp>
 #include <skewlab/scene.hpp>
 
+#include <limits>
 #include <set>
 #include <string>
 
@@ -196,4 +197,26 @@ TEST_CASE("factor-chain lesson: the app's caption and chain line show core's ste
     REQUIRE(!f.panelLines.empty());
     CHECK(f.panelLines.front() == render::factorChainLine(step));
   }
+}
+
+TEST_CASE("Snuggle lesson: the previous-frame reference is core's TemporalSnuggle, gone after a not_finite result") {
+  gui::AppState state = gui::makeInitialState(*makePreset("abc"));
+  state.snuggle.previousFrameReference = true;
+  gui::evaluate(state);
+  REQUIRE((state.lessons.snuggled.status != DecomposeStatus::not_finite));
+  REQUIRE(state.snuggle.history.reference().has_value());  // this frame's U is the next frame's reference
+  CHECK(*state.snuggle.history.reference() == Mat3<double>(state.lessons.snuggled.U));
+  // B's world matrix stops being finite: its decomposition has no U to follow.
+  Hierarchy& h = state.scene.hierarchy;
+  const Vec3<float> scale = h[state.selected].local.scale;
+  h[state.selected].local.scale.x = std::numeric_limits<float>::infinity();
+  gui::evaluate(state);
+  REQUIRE((state.lessons.snuggled.status == DecomposeStatus::not_finite));
+  CHECK_FALSE(state.snuggle.history.reference().has_value());
+  // Finite again: B is snuggled towards I, as if selected afresh.
+  h[state.selected].local.scale = scale;
+  gui::evaluate(state);
+  const AffineDecomposition<float> fresh = affineDecompose(evaluateWorld(h, state.policy).world[static_cast<std::size_t>(state.selected)]);
+  CHECK(state.lessons.snuggled.snuggleIndex == fresh.snuggleIndex);
+  CHECK(state.lessons.snuggled.U == fresh.U);
 }
