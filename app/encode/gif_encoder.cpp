@@ -288,9 +288,8 @@ class GifEncoder final : public SequenceEncoder {
 EncoderResult makeGifEncoder(const std::filesystem::path& path, int width, int height, const EncodeOptions& options) {
   if (width <= 0 || height <= 0 || width > 65535 || height > 65535)
     return {nullptr, "cannot write " + path.string() + ": a GIF is 1 to 65535 pixels wide and high"};
-  if (options.fps < 1 || options.fps > 50)
-    return {nullptr, "cannot write " + path.string() + ": GIF delays are in 1/100 s and browsers slow frames shorter "
-                     "than 2/100 s, so a GIF takes --fps 1 to 50"};
+  if (std::string why = fpsProblem(SequenceFormat::gif, options.fps); !why.empty())
+    return {nullptr, "cannot write " + path.string() + ": " + why};
   auto encoder = std::make_unique<GifEncoder>(path, width, height, options);
   if (std::string error = encoder->open(); !error.empty()) return {nullptr, error};
   return {std::move(encoder), {}};

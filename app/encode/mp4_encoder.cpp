@@ -172,7 +172,8 @@ class Mp4Encoder final : public SequenceEncoder {
 
 EncoderResult makeMp4Encoder(const std::filesystem::path& path, int width, int height, const EncodeOptions& options) {
   if (width <= 0 || height <= 0) return {nullptr, "cannot write " + path.string() + ": empty frames"};
-  if (options.fps < 1 || options.fps > 120) return {nullptr, "cannot write " + path.string() + ": --fps must be 1 to 120"};
+  if (std::string why = fpsProblem(SequenceFormat::mp4, options.fps); !why.empty())
+    return {nullptr, "cannot write " + path.string() + ": " + why};
   av_log_set_level(AV_LOG_ERROR);
   auto encoder = std::make_unique<Mp4Encoder>(path, width, height, options);
   if (std::string error = encoder->open(); !error.empty()) return {nullptr, error};

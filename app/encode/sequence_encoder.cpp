@@ -24,6 +24,15 @@ EncoderResult makeEncoder(SequenceFormat format, const std::filesystem::path& pa
                                        : makeMp4Encoder(path, width, height, options);
 }
 
+std::string fpsProblem(SequenceFormat format, int fps) {
+  const FpsRange r = fpsRange(format);
+  if (fps >= r.min && fps <= r.max) return {};
+  const std::string range = std::to_string(r.min) + " to " + std::to_string(r.max);
+  return "--fps " + std::to_string(fps) + ": " +
+         (format == SequenceFormat::gif ? "a GIF takes " + range + " (its delays are 1/100 s, and browsers slow shorter ones)"
+                                        : "an MP4 takes " + range);
+}
+
 int gifDelayCs(int index, int fps) {
   const auto start = [fps](int i) { return std::llround(100.0 * i / fps); };
   return static_cast<int>(start(index + 1) - start(index));

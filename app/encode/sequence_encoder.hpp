@@ -24,8 +24,25 @@ enum class SequenceFormat { gif, mp4 };
 /// The animated format `path`'s extension names (".gif", ".mp4", any case), or nullopt.
 std::optional<SequenceFormat> formatForPath(const std::filesystem::path& path);
 
+/// The frame rates an encoder takes: the one home of these limits (the encoders refuse others; the
+/// command lines check them before rendering and print them in --help).
+struct FpsRange {
+  int min, max;
+};
+/// A GIF's delays are in 1/100 s and browsers slow frames shorter than 2/100 s (see gifDelayCs).
+inline constexpr FpsRange kGifFps{1, 50};
+inline constexpr FpsRange kMp4Fps{1, 120};
+/// Every format's rates together: what `--fps N` accepts before the format is known.
+inline constexpr FpsRange kAnyFps{kGifFps.min < kMp4Fps.min ? kGifFps.min : kMp4Fps.min,
+                                  kGifFps.max > kMp4Fps.max ? kGifFps.max : kMp4Fps.max};
+constexpr FpsRange fpsRange(SequenceFormat format) { return format == SequenceFormat::gif ? kGifFps : kMp4Fps; }
+
+/// Empty when `format` takes `fps` frames per second, else one usage clause (CLI English):
+/// "--fps 60: a GIF takes 1 to 50 (its delays are 1/100 s, and browsers slow shorter ones)".
+std::string fpsProblem(SequenceFormat format, int fps);
+
 struct EncodeOptions {
-  int fps = 30;       // frames per second, 1..120 (a GIF's delays are in 1/100 s: see gifDelayCs)
+  int fps = 30;       // frames per second, fpsRange(format) (a GIF's delays are in 1/100 s: see gifDelayCs)
   int loopCount = 0;  // GIF: times the animation plays, 0 = forever (MP4 has no such field)
 };
 

@@ -11,6 +11,7 @@
 #include "gui/story_steps.hpp"
 
 #include "cli/args.hpp"
+#include "encode/sequence_encoder.hpp"
 #include "headless/animation_writer.hpp"
 #include "headless/frame_languages.hpp"
 #include "headless/handout.hpp"
@@ -185,7 +186,7 @@ int runStoryRenderCommand(std::vector<std::string> args) {
       o.width = size.width;
       o.height = size.height;
       o.sizeGiven = true;
-    } else if (auto f = cursor.option("--fps")) o.fps = static_cast<int>(cli::parseInteger(*f, "--fps", 1, 120));
+    } else if (auto f = cursor.option("--fps")) o.fps = static_cast<int>(cli::parseInteger(*f, "--fps", encode::kAnyFps.min, encode::kAnyFps.max));
     else if (auto n = cursor.option("--frames")) o.frames = static_cast<int>(cli::parseInteger(*n, "--frames", 1, 100000));
     else if (auto lang = cursor.option("--lang")) {
       if (std::string error = headless::parseLanguageTags(*lang, o.languages); !error.empty()) throw cli::UsageError(error);
@@ -202,8 +203,9 @@ int runStoryRenderCommand(std::vector<std::string> args) {
   if (o.output && !animated && !o.step)
     throw cli::UsageError("--output FILE.png writes one step: add --step N (1-" + std::to_string(steps) + "), or write FILE.gif / FILE.mp4");
   if (o.fps && !animated && !o.html) throw cli::UsageError("--fps belongs to --output FILE.gif or FILE.mp4 (or --html)");
-  if (o.fps && *o.fps > 50 && (animated == encode::SequenceFormat::gif || o.html))
-    throw cli::UsageError("--fps " + std::to_string(*o.fps) + ": a GIF takes 1 to 50 (its delays are 1/100 s, and browsers slow shorter ones)");
+  if (o.fps && (animated || o.html))  // a handout's animations are GIFs
+    if (std::string why = encode::fpsProblem(animated.value_or(encode::SequenceFormat::gif), *o.fps); !why.empty())
+      throw cli::UsageError(why);
   if (o.frames && !(animated && !o.step))
     throw cli::UsageError("--frames N (frames per step) belongs to the whole lesson as --output FILE.gif or FILE.mp4");
   if (o.html && o.step) throw cli::UsageError("--html writes every step: drop --step");

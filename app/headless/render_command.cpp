@@ -171,6 +171,10 @@ HandoutPage factorChainHandout(const Scene& scene, NodeIndex node, const AffineD
 
 }  // namespace
 
+namespace {
+std::string fpsText(encode::FpsRange r) { return std::to_string(r.min) + "-" + std::to_string(r.max); }
+}  // namespace
+
 std::string renderHelp() {
   return "usage: skewlab render [--scene abc|PATH] [--mode POLICY] [--compare P1,P2,...] [--ghost POLICY]\n"
          "                      [--set NODE.FIELD=VALUE ...] [--sweep NODE.FIELD.C=FROM:TO:STEPS]\n"
@@ -202,7 +206,8 @@ std::string renderHelp() {
          "                 as one animation, encoded while the frames render. GIF: one palette, no dithering,\n"
          "                 loops forever; MP4: H.264 yuv420p (+faststart, odd sizes padded by one pixel)\n"
          "  --out DIR      frames as DIR/frame_0000.png ...\n"
-         "  --fps N        frames per second of a GIF (1-50) or MP4 (1-120), default 30\n"
+         "  --fps N        frames per second of a GIF (" + fpsText(encode::kGifFps) + ") or MP4 (" + fpsText(encode::kMp4Fps) +
+         "), default " + std::to_string(encode::EncodeOptions{}.fps) + "\n"
          "  --loop N       a GIF plays N times (default 0: forever)\n"
          "  --pingpong     the sequence plays forward, then back (for sweeps that should swing back)\n"
          "  --html DIR     with --lesson factor-chain: DIR/index.html, a handout page of the lesson's steps,\n"
@@ -287,7 +292,7 @@ int runRenderCommand(std::vector<std::string> args) {
     else if (auto h = cursor.option("--html")) o.html = *h;
     else if (auto lang = cursor.option("--lang")) {
       if (std::string error = parseLanguageTags(*lang, o.languages); !error.empty()) throw UsageError(error);
-    } else if (auto fps = cursor.option("--fps")) o.fps = static_cast<int>(cli::parseInteger(*fps, "--fps", 1, 120));
+    } else if (auto fps = cursor.option("--fps")) o.fps = static_cast<int>(cli::parseInteger(*fps, "--fps", encode::kAnyFps.min, encode::kAnyFps.max));
     else if (auto loop = cursor.option("--loop")) o.loop = static_cast<int>(cli::parseInteger(*loop, "--loop", 0, 65535));
     else if (cursor.flag("--pingpong")) o.pingpong = true;
     else if (cursor.flag("--quiet")) o.quiet = true;
@@ -309,8 +314,8 @@ int runRenderCommand(std::vector<std::string> args) {
   if (o.html && o.lessonAt) throw UsageError("--html and --at cannot be combined (the handout shows every step)");
   if ((o.fps || o.loop) && !animated && !o.html) throw UsageError("--fps and --loop belong to --output FILE.gif or FILE.mp4 (or --html)");
   if (o.loop && animated == encode::SequenceFormat::mp4) throw UsageError("--loop: an MP4 has no loop count (players loop it)");
-  if (o.fps && *o.fps > 50 && (animated == encode::SequenceFormat::gif || o.html))
-    throw UsageError("--fps " + std::to_string(*o.fps) + ": a GIF takes 1 to 50 (its delays are 1/100 s, and browsers slow shorter ones)");
+  if (o.fps && (animated || o.html))  // a handout's animations are GIFs
+    if (std::string why = encode::fpsProblem(animated.value_or(encode::SequenceFormat::gif), *o.fps); !why.empty()) throw UsageError(why);
   if (o.pingpong && o.html) throw UsageError("--pingpong and --html cannot be combined");
   if (o.lesson && o.sweep) throw UsageError("--lesson and --sweep cannot be combined");
   if (o.lesson && !o.compare.empty()) throw UsageError("--lesson and --compare cannot be combined");
