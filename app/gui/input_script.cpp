@@ -2,6 +2,8 @@
 // ImGuiIO. It does NOT create windows or contexts.
 #include "gui/input_script.hpp"
 
+#include "text/columns.hpp"
+
 #include <GLFW/glfw3.h>  // key code constants only; no GLFW function is called here
 #include <imgui.h>
 
@@ -57,18 +59,6 @@ int mouseButton(const std::string& s) {
   if (s == "right") return 1;
   if (s == "middle") return 2;
   return -1;
-}
-
-void decodeUtf8(const std::string& s, std::vector<unsigned>& out) {
-  for (std::size_t i = 0; i < s.size();) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    int n = c < 0x80 ? 1 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : 4;
-    unsigned cp = n == 1 ? c : n == 2 ? (c & 0x1Fu) : n == 3 ? (c & 0x0Fu) : (c & 0x07u);
-    for (int k = 1; k < n && i + static_cast<std::size_t>(k) < s.size(); ++k)
-      cp = (cp << 6) | (static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]) & 0x3Fu);
-    out.push_back(cp);
-    i += static_cast<std::size_t>(n);
-  }
 }
 
 }  // namespace
@@ -234,9 +224,7 @@ ScriptFrameActions applyScriptFrame(const InputScript& script, int frame,
         break;
       }
       case ScriptEvent::Kind::text: {
-        std::vector<unsigned> cps;
-        decodeUtf8(e.text, cps);
-        for (unsigned c : cps) io.AddInputCharacter(c);
+        text::forEachCodepoint(e.text, [&io](unsigned c) { io.AddInputCharacter(c); });
         break;
       }
       case ScriptEvent::Kind::closeWindow: actions.closeWindow = true; break;
