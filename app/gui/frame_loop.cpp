@@ -48,7 +48,6 @@ void applyAppStyle(float scale) {
 
 void drawCentralView(AppState& state, render::Renderer& renderer, const render::OverlayFonts& fonts, render::Viewport v,
                      int width, int height) {
-  const float s = static_cast<float>(height) / 720.0f;
   const LessonView view = describeCentralView(state);
   const std::vector<render::FrameDesc>& panels = view.panels;
   const int viewX = v.x, viewY = v.y, viewW = v.width, viewH = v.height;
@@ -67,21 +66,10 @@ void drawCentralView(AppState& state, render::Renderer& renderer, const render::
     renderer.drawFrame(panels[static_cast<std::size_t>(i)], render::panelViewport(grid, i, area), {width, height}, overlay, shared);
   renderer.endView();
   state.viewText = renderer.textReports();
-  // Dividers between side-by-side panels, clipped to the view (the status bar below draws no
+  // Dividers between the panels (render's), clipped to the view (the status bar below draws no
   // background quad that would hide the line's end).
   overlay.drawList->PushClipRect(ImVec2(static_cast<float>(viewX), top), ImVec2(static_cast<float>(viewX + viewW), bottom));
-  const glm::vec4 divider = render::palette::kDivider;
-  const ImU32 dividerColour = ImGui::ColorConvertFloat4ToU32(ImVec4(divider.r, divider.g, divider.b, divider.a));
-  for (int i = 0; i < count; ++i) {
-    const render::Viewport p = render::panelViewport(grid, i, area);
-    const int row = i / grid.columns;
-    // A panel of the first (last) row reaches the view's top (bottom) edge.
-    const float y0 = row == 0 ? top : static_cast<float>(p.y);
-    const float y1 = row == grid.rows - 1 ? bottom : static_cast<float>(p.y + p.height);
-    if (p.x > viewX) overlay.drawList->AddLine(ImVec2(static_cast<float>(p.x), y0), ImVec2(static_cast<float>(p.x), y1), dividerColour, 2.0f * s);
-    if (row > 0)
-      overlay.drawList->AddLine(ImVec2(static_cast<float>(p.x), y0), ImVec2(static_cast<float>(p.x + p.width), y0), dividerColour, 2.0f * s);
-  }
+  for (int i = 0; i < count; ++i) render::drawPanelDividers(overlay.drawList, grid, i, area, {width, height}, render::kViewDividerPx);
   overlay.drawList->PopClipRect();
 }
 
@@ -99,7 +87,7 @@ void drawAppFrame(AppState& state, render::Renderer& renderer, const render::Ove
   evaluate(state);
 
   const float W = static_cast<float>(width), H = static_cast<float>(height);
-  const float s = H / 720.0f;
+  const float s = H / render::kReferenceHeight;
   const float text = s * fonts.uiScale;  // the side panels grow with their text, up to a cap
   const float bar = ImGui::GetFrameHeight();
   const float leftW = std::round(std::clamp(285.0f * text, 200.0f, W * 0.28f));

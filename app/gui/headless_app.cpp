@@ -54,7 +54,7 @@ HostResult runHeadless(AppState& state, const AppOptions& options) {
       // The text size (View > Text size, Ctrl+=): fonts on the next atlas build, style now.
       layer.layer->setUiScale(static_cast<float>(state.textSizePercent) / 100.0f);
       if (state.textSizePercent != stylePercent) {
-        applyAppStyle(static_cast<float>(options.height) / 720.0f * static_cast<float>(state.textSizePercent) / 100.0f);
+        applyAppStyle(static_cast<float>(options.height) / render::kReferenceHeight * static_cast<float>(state.textSizePercent) / 100.0f);
         stylePercent = state.textSizePercent;
       }
       target.target->bind();

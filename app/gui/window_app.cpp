@@ -153,7 +153,7 @@ HostResult runWindowed(AppState& state, const AppOptions& options) {
       }
       layer.layer->setUiScale(static_cast<float>(state.textSizePercent) / 100.0f);
       if (fbH != styleHeight || state.textSizePercent != stylePercent) {
-        applyAppStyle(static_cast<float>(fbH) / 720.0f * static_cast<float>(state.textSizePercent) / 100.0f);
+        applyAppStyle(static_cast<float>(fbH) / render::kReferenceHeight * static_cast<float>(state.textSizePercent) / 100.0f);
         if (stylePercent != 0 && state.textSizePercent != stylePercent) ImGui::MarkIniSettingsDirty();  // remember it
         styleHeight = fbH;
         stylePercent = state.textSizePercent;

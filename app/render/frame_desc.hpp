@@ -67,7 +67,11 @@ struct Viewport {
   int height = 0;
 };
 
-/// The whole framebuffer being drawn into; sizes scale with height / 720.
+/// The framebuffer height every size is given for (line widths, margins, fonts, the ImGui style):
+/// a frame H lines high draws them H / kReferenceHeight times as large.
+inline constexpr float kReferenceHeight = 720.0f;
+
+/// The whole framebuffer being drawn into; sizes scale with height / kReferenceHeight.
 struct FramebufferSize {
   int width = 0;
   int height = 0;

@@ -3,6 +3,7 @@
 // It does NOT own windows, input or the GL context, and does NOT choose the language (text::).
 #include "render/imgui_layer.hpp"
 
+#include "render/frame_desc.hpp"
 #include "render/imgui_gl3_backend.hpp"
 #include "text/catalogue.hpp"
 #include "text/columns.hpp"
@@ -21,7 +22,6 @@
 namespace skewlab::render {
 
 namespace {
-constexpr float kReferenceHeight = 720.0f;
 // Latin-1, Greek, phonetic extensions, super/subscripts, arrows, math operators (the angle sign
 // U+2220 is used) and geometric shapes.
 constexpr ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x1D00, 0x1D7F /* phonetic: the T of Uᵀ, subscript i */, 0x2070, 0x209F,

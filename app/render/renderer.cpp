@@ -22,7 +22,6 @@ namespace skewlab::render {
 
 namespace {
 
-constexpr float kReferenceHeight = 720.0f;
 // Text never gets smaller than this at a 720-line frame (scaled with the frame height): the
 // caption's 28 px may shrink to 20, the bottom band's 18 px to 15 (the panels' own text size);
 // then the band takes its compact lines, and what still does not fit wraps.
@@ -761,24 +760,13 @@ void Renderer::drawPanels(std::span<const FrameDesc> panels, FramebufferSize fra
   WorldBounds shared[2];
   for (const FrameDesc& f : panels)
     if (f.camera.autoFrame) shared[static_cast<int>(f.camera.kind)].add(frameBounds(f));
-  const float s = static_cast<float>(framebuffer.height) / kReferenceHeight;
+  const Viewport area{0, 0, framebuffer.width, framebuffer.height};
   for (int i = 0; i < count; ++i) {
-    const Viewport v = panelViewport(grid, i, {0, 0, framebuffer.width, framebuffer.height});
     const FrameDesc& f = panels[static_cast<std::size_t>(i)];
     std::optional<WorldBounds> framing;
     if (f.camera.autoFrame && count > 1) framing = shared[static_cast<int>(f.camera.kind)];
-    drawFrame(f, v, framebuffer, text, framing);
-    if (text.drawList == nullptr) continue;
-    if (v.x > 0) {
-      const float x = static_cast<float>(v.x);
-      text.drawList->AddLine(ImVec2(x, static_cast<float>(v.y)), ImVec2(x, static_cast<float>(v.y + v.height)),
-                             toImColor(palette::kDivider), 3.0f * s);
-    }
-    if (v.y > 0) {
-      const float y = static_cast<float>(v.y);
-      text.drawList->AddLine(ImVec2(static_cast<float>(v.x), y), ImVec2(static_cast<float>(v.x + v.width), y),
-                             toImColor(palette::kDivider), 3.0f * s);
-    }
+    drawFrame(f, panelViewport(grid, i, area), framebuffer, text, framing);
+    if (text.drawList != nullptr) drawPanelDividers(text.drawList, grid, i, area, framebuffer, kFrameDividerPx);
   }
 }
 
@@ -794,6 +782,20 @@ Viewport panelViewport(PanelGrid grid, int i, Viewport area) {
   const int x0 = area.x + area.width * column / grid.columns, x1 = area.x + area.width * (column + 1) / grid.columns;
   const int y0 = area.y + area.height * row / grid.rows, y1 = area.y + area.height * (row + 1) / grid.rows;
   return {x0, y0, x1 - x0, y1 - y0};
+}
+
+void drawPanelDividers(ImDrawList* drawList, PanelGrid grid, int i, Viewport area, FramebufferSize framebuffer, float widthPx) {
+  const Viewport v = panelViewport(grid, i, area);
+  const float width = widthPx * static_cast<float>(framebuffer.height) / kReferenceHeight;
+  const ImU32 colour = toImColor(palette::kDivider);
+  if (v.x > area.x) {
+    const float x = static_cast<float>(v.x);
+    drawList->AddLine(ImVec2(x, static_cast<float>(v.y)), ImVec2(x, static_cast<float>(v.y + v.height)), colour, width);
+  }
+  if (v.y > area.y) {
+    const float y = static_cast<float>(v.y);
+    drawList->AddLine(ImVec2(static_cast<float>(v.x), y), ImVec2(static_cast<float>(v.x + v.width), y), colour, width);
+  }
 }
 
 }  // namespace skewlab::render

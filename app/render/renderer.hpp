@@ -49,6 +49,18 @@ PanelGrid panelGrid(int count);
 /// view); edges rounded down, so the panels tile the area exactly.
 Viewport panelViewport(PanelGrid grid, int i, Viewport area);
 
+/// Divider widths in px at kReferenceHeight lines: between the panels of a rendered frame
+/// (Renderer::drawPanels, `skewlab render`) and of the app's central view (and so the presenter's
+/// and `render --story`'s frames).
+inline constexpr float kFrameDividerPx = 3.0f;
+inline constexpr float kViewDividerPx = 2.0f;
+
+/// The dividers of panel i of `grid` over `area`, into `drawList`: a line down its left edge unless
+/// it starts a row, one along its top edge unless it is in the first row, `widthPx` wide at
+/// kReferenceHeight lines of `framebuffer`. Renderer::drawPanels and the app's central view both
+/// draw them here.
+void drawPanelDividers(ImDrawList* drawList, PanelGrid grid, int i, Viewport area, FramebufferSize framebuffer, float widthPx);
+
 class Renderer;
 struct RendererCreateResult {
   std::unique_ptr<Renderer> renderer;
