@@ -4,7 +4,7 @@ file(GLOB SKEWLAB_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_executable(skewlab_cli_tests ${SKEWLAB_CLI_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/../core/main.cpp)
 target_link_libraries(skewlab_cli_tests PRIVATE skewlab_cli skewlab::core doctest::doctest nlohmann_json::nlohmann_json)
 target_include_directories(skewlab_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
-target_compile_definitions(skewlab_cli_tests PRIVATE SKEWLAB_EXE="$<TARGET_FILE:skewlab>")
+target_compile_definitions(skewlab_cli_tests PRIVATE SKEWLAB_EXE="$<TARGET_FILE:skewlab>" SKEWLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(skewlab_cli_tests skewlab)
 skewlab_warnings(skewlab_cli_tests)
 doctest_discover_tests(skewlab_cli_tests PROPERTIES LABELS cli)

@@ -10,6 +10,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
 using namespace skewlab;
 using skewlab::test::runCommand;
 
@@ -153,13 +162,77 @@ TEST_CASE("bad input: one line, a reason, exit 2 (usage) or 1 (bad file)") {
   std::filesystem::remove_all(dir);
 }
 
+namespace {
+// The flags a subcommand's parser matches, read from its source files: every "--flag" string
+// literal there (the parsers match flags as whole literals: cursor.option("--fps")). Help text
+// mentions flags inside longer literals, so this is what the parser takes, not what --help says.
+std::set<std::string> parserFlags(const std::vector<std::string>& files) {
+  std::set<std::string> flags;
+  const auto flagChar = [](char c) { return std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '-'; };
+  for (const std::string& file : files) {
+    std::ifstream in(std::string(SKEWLAB_SOURCE_DIR) + "/" + file);
+    REQUIRE_MESSAGE(in.good(), "cannot read " << file);
+    const std::string source((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (std::size_t at = source.find("\"--"); at != std::string::npos; at = source.find("\"--", at + 1)) {
+      std::size_t end = at + 3;
+      while (end < source.size() && flagChar(source[end])) ++end;
+      if (end > at + 3 && end < source.size() && source[end] == '"') flags.insert(source.substr(at + 1, end - at - 1));
+    }
+  }
+  return flags;
+}
+
+// `flag` as a whole word of `text` ("--out" is not found in "--output").
+bool mentions(const std::string& text, const std::string& flag) {
+  for (std::size_t at = text.find(flag); at != std::string::npos; at = text.find(flag, at + 1)) {
+    const std::size_t end = at + flag.size();
+    const bool wordEnd = end == text.size() || !(std::islower(static_cast<unsigned char>(text[end])) ||
+                                                 std::isdigit(static_cast<unsigned char>(text[end])) || text[end] == '-');
+    if (wordEnd) return true;
+  }
+  return false;
+}
+}  // namespace
+
 TEST_CASE("help texts list every flag") {
+  // Each subcommand's parser sources (app/commands.cpp dispatches `render --story` to story_frames).
+  const std::map<std::string, std::vector<std::string>> parsers{
+      {"world", {"app/cli/world_command.cpp"}},
+      {"policies", {"app/cli/policies_command.cpp"}},
+      {"decompose", {"app/cli/decompose_command.cpp"}},
+      {"render", {"app/headless/render_command.cpp", "app/gui/story_frames.cpp"}},
+      {"app", {"app/gui/app_command.cpp"}},
+  };
   const auto top = runSkewlab("--help");
-  CHECK(top.exitCode == 0);
-  CHECK(top.out.find("world") != std::string::npos);
+  REQUIRE(top.exitCode == 0);
+  // Every subcommand the top help lists ("  NAME  summary" under "commands:") has its parser here.
+  std::istringstream lines(top.out.substr(top.out.find("commands:")));
+  std::string line;
+  std::getline(lines, line);
+  int listed = 0;
+  while (std::getline(lines, line) && !line.empty()) {
+    std::istringstream words(line);
+    std::string name;
+    words >> name;
+    CAPTURE(line);
+    CHECK(parsers.count(name) == 1);
+    ++listed;
+  }
+  CHECK(listed == static_cast<int>(parsers.size()));
+  for (const auto& [command, files] : parsers) {
+    const std::string name = command;  // not the structured binding: CAPTURE cannot capture one in clang 14
+    CAPTURE(name);
+    const auto help = runSkewlab(name + " --help");
+    REQUIRE(help.exitCode == 0);
+    CHECK(mentions(top.out, name));
+    const std::set<std::string> flags = parserFlags(files);
+    CHECK(flags.size() > 1);
+    for (const std::string& flag : flags) {
+      if (flag == "--help") continue;
+      CHECK_MESSAGE(mentions(help.out, flag), name << " --help does not list " << flag);
+    }
+  }
   const auto world = runSkewlab("world --help");
-  CHECK(world.exitCode == 0);
-  for (const char* flag : {"--scene", "--mode", "--set", "--sweep", "--json"}) CHECK(world.out.find(flag) != std::string::npos);
   for (const auto& p : policyCatalog()) CHECK(world.out.find(std::string(p.name)) != std::string::npos);
 }
 

@@ -155,19 +155,36 @@ TEST_CASE("app evaluation: node inherit applied when the policy accepts it, igno
   CHECK(state.world.world[1] == evaluateWorld(abc.hierarchy, "blender-none").world[1]);
   CHECK(gui::appliedInherits(state.scene.hierarchy, "blender-none")[1].empty());
   CHECK(gui::appliedInherits(state.scene.hierarchy, "fbx-rrss")[1] == "fbx-rrs");
-  // Compare all: one result per catalogue row, each the policy's own (with the overrides it accepts).
+  // Compare all: one result per catalogue row, each the policy's own with the overrides it accepts.
+  // The expectation comes from the catalogue's families (core's PolicyInfo::family: a per-node mode
+  // stays within one family), not from appliedInherits: a policy of fbx-rrs's family evaluates B
+  // with fbx-rrs, every other policy evaluates the scene without the override.
   state.compareAll = true;
   gui::evaluate(state);
   const auto catalog = policyCatalog();
   REQUIRE(state.allWorlds.size() == catalog.size());
+  const PolicyInfo* rrsInfo = findPolicyInfo("fbx-rrs");
+  REQUIRE(rrsInfo != nullptr);
+  Scene plain = abc;
+  plain.hierarchy[1].inherit.clear();
+  int withOverride = 0, without = 0;
   for (std::size_t i = 0; i < catalog.size(); ++i) {
     CAPTURE(catalog[i].name);
     auto policy = makePolicy<float>(catalog[i].name);
-    const std::vector<std::string> applied = gui::appliedInherits(abc.hierarchy, catalog[i].name);
-    const std::vector<std::string_view> views(applied.begin(), applied.end());
-    policy->setNodeInherit(views);
-    CHECK(state.allWorlds[i].world == policy->evaluate(abc.hierarchy).world);
+    REQUIRE(policy != nullptr);
+    if (catalog[i].family == rrsInfo->family) {
+      ++withOverride;
+      const std::string_view perNode[] = {"", "fbx-rrs", ""};  // A, B, C
+      REQUIRE(abc.hierarchy.size() == 3);
+      policy->setNodeInherit(perNode);
+      CHECK(state.allWorlds[i].world == policy->evaluate(plain.hierarchy).world);
+    } else {
+      ++without;
+      CHECK(state.allWorlds[i].world == policy->evaluate(plain.hierarchy).world);
+    }
   }
+  CHECK(withOverride > 1);  // fbx-rrs itself and at least one other mode of its family
+  CHECK(without > 0);
 }
 
 TEST_CASE("factor-chain lesson: the app's caption and chain line show core's step at fractional t") {

@@ -8,11 +8,14 @@
 #include "text/number_format.hpp"
 
 #include <skewlab/decompose/affine.hpp>
+#include <skewlab/decompose/snuggle.hpp>
 #include <skewlab/diagnostics.hpp>
 #include <skewlab/factor_chain.hpp>
 #include <skewlab/policy.hpp>
 #include <skewlab/scene.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 #include <string>
 #include <vector>
@@ -126,19 +129,36 @@ TEST_CASE("story: step 3's angles are core's for the deep chain's N1 and last no
 }
 
 TEST_CASE("story: steps 5, 7 and 9 print core's decomposition of B") {
+  // Each expectation is core's affineDecompose of B's world matrix, evaluated here by the step's
+  // policy through evaluateWorld (not through AppState), and printed as the narration prints it.
+  const auto worldOfB = [](const AppState& s) {
+    return evaluateWorld(s.scene.hierarchy, s.policy).world[static_cast<std::size_t>(*s.scene.hierarchy.find("B"))];
+  };
   const AppState chain = storyAt("decompose");
-  const AffineDecomposition<float> d = affineDecompose(evaluateWorld(chain.scene.hierarchy, "chain").world[1]);
-  CHECK(storyNarration(chain).find("k = (" + text::fixed(d.k.x, 3) + ", " + text::fixed(d.k.y, 3)) != std::string::npos);
+  REQUIRE(chain.scene.hierarchy[chain.selected].name == "B");
+  const AffineDecomposition<float> d = affineDecompose(worldOfB(chain));
+  CHECK_MESSAGE(storyNarration(chain).find("k = (" + text::fixed(d.k.x, 3) + ", " + text::fixed(d.k.y, 3) + ", " +
+                                           text::fixed(d.k.z, 3) + "), f = " + text::formatShown("%+.0f", d.f)) != std::string::npos,
+                storyNarration(chain));
   CHECK(currentLesson(chain).id == "story");
 
+  // Step 7: the candidate count, the chosen candidate and its angle, snuggled towards I (Shoemake).
   const AppState snuggle = storyAt("snuggle");
-  CHECK(storyNarration(snuggle).find(" 24 ") != std::string::npos);
+  REQUIRE(!snuggle.snuggle.previousFrameReference);
+  const AffineDecomposition<float> s = affineDecompose(worldOfB(snuggle));
+  const std::string chosen = std::to_string(kSnuggleCandidateCount) + " candidates";
+  const std::string index = "#" + std::to_string(s.snuggleIndex) + ", " + degreeText(degrees(s.snuggleAngleRad));
+  CHECK_MESSAGE(storyNarration(snuggle).find(chosen) != std::string::npos, storyNarration(snuggle));
+  CHECK_MESSAGE(storyNarration(snuggle).find(index) != std::string::npos, storyNarration(snuggle) << " lacks " << index);
 
   const AppState mirror = storyAt("mirror");
-  const Mat4<float> b = evaluateWorld(mirror.scene.hierarchy, mirror.policy).world[static_cast<std::size_t>(mirror.selected)];
+  REQUIRE(mirror.scene.hierarchy[mirror.selected].name == "B");
+  const Mat4<float> b = worldOfB(mirror);
+  const AffineDecomposition<float> m = affineDecompose(b);
   CHECK(diagnoseBasis(b).det < 0.0f);
-  CHECK(storyNarration(mirror).find("f = -1") != std::string::npos);
-  CHECK(storyNarration(mirror).find(text::fixed(diagnoseBasis(b).det, 3)) != std::string::npos);
+  CHECK(m.f == -1.0f);
+  CHECK(storyNarration(mirror).find("det of B's world matrix = " + text::fixed(diagnoseBasis(b).det, 3) +
+                                    ", f = " + text::formatShown("%+.0f", m.f)) != std::string::npos);
 }
 
 TEST_CASE("story: past 45 degrees the identity snuggle swaps B's axes and the temporal one keeps them") {
@@ -160,10 +180,42 @@ TEST_CASE("story: past 45 degrees the identity snuggle swaps B's axes and the te
 }
 
 TEST_CASE("story: motions loop, pause, and follow the slider") {
+  // The factor chain, a frame at a time for 30 s: it runs up to M (t = 5), holds, and starts over
+  // from I (t = 0) once per loop; never outside [0, 5 + the hold].
   AppState state = storyAt("decompose");
-  for (int i = 0; i < 60 * 30; ++i) advanceStory(state, 1.0f / 60.0f);  // 30 s: several loops
-  CHECK(state.chain.t >= 0.0f);
-  CHECK(state.chain.t < static_cast<float>(kFactorChainSteps) + 1.0f);
+  const float loop = storyMotionSeconds(state);
+  REQUIRE(loop > 0.0f);
+  int startsOver = 0;
+  float previous = storyMotionValue(state), highest = previous;
+  for (int i = 0; i < 60 * 30; ++i) {
+    advanceStory(state, 1.0f / 60.0f);
+    const float t = storyMotionValue(state);
+    REQUIRE(t >= 0.0f);
+    REQUIRE(t < static_cast<float>(kFactorChainSteps) + 1.0f);
+    if (t < previous) {
+      ++startsOver;
+      CHECK(highest >= static_cast<float>(kFactorChainSteps));  // it reached M before starting over
+      CHECK(t < 0.05f);                                          // and starts over from I
+      highest = t;
+    }
+    highest = std::max(highest, t);
+    previous = t;
+  }
+  CHECK(startsOver == static_cast<int>(30.0f / loop));  // once per loop: 2 in 30 s at 12 s a loop
+  // Every moving step: one loop later the pose is the same, half a loop later it is not.
+  for (const char* id : {"chain", "decompose", "polar", "swap"}) {
+    CAPTURE(id);
+    AppState moving = storyAt(id);
+    const float period = storyMotionSeconds(moving);
+    REQUIRE(period > 0.0f);
+    advanceStory(moving, 1.3f);
+    const float at = storyMotionValue(moving);
+    advanceStory(moving, 0.5f * period);
+    const float half = storyMotionValue(moving);
+    advanceStory(moving, 0.5f * period);
+    CHECK(std::abs(storyMotionValue(moving) - at) < 0.01f);  // 0.01: float Euler round trip slack (degrees)
+    CHECK(std::abs(half - at) > 0.5f);
+  }
   setStoryMotionValue(state, 2.5f);
   CHECK(std::abs(storyMotionValue(state) - 2.5f) < 1e-4f);
   state.story.paused = true;

@@ -223,8 +223,36 @@ TEST_CASE("a sequence writes numbered, complete PNGs and no temp files") {
 }
 
 TEST_CASE("a 4K frame renders (sizes scale with the framebuffer height)") {
-  const ImageResult r = sharedRenderer().renderImage(abcPanels(AbcView::chain), 3840, 2160);
-  REQUIRE_MESSAGE(r, r.error);
-  CHECK(r.image.width == 3840);
-  CHECK(r.image.pixels.size() == std::size_t(3840) * 2160 * 4);
+  // Measured from the pixels: the 3840x2160 frame, shrunk 3x (each 3x3 block averaged), must look
+  // like the 1280x720 frame. Were a line width, margin, band or font size fixed in pixels instead of
+  // scaled with the height, the shrunk frame's lines would be thinner, its text smaller and its
+  // bands (caption, matrices) shorter, and far more pixels would differ.
+  const auto panels = abcPanels(AbcView::compare);
+  const ImageResult big = sharedRenderer().renderImage(panels, 3840, 2160);
+  const ImageResult small = sharedRenderer().renderImage(panels, 1280, 720);
+  REQUIRE_MESSAGE(big, big.error);
+  REQUIRE_MESSAGE(small, small.error);
+  CHECK(big.image.width == 3840);
+  REQUIRE(big.image.pixels.size() == std::size_t(3840) * 2160 * 4);
+  REQUIRE(small.image.pixels.size() == std::size_t(1280) * 720 * 4);
+  long long sumDiff = 0, far = 0;
+  for (int y = 0; y < 720; ++y)
+    for (int x = 0; x < 1280; ++x)
+      for (int c = 0; c < 3; ++c) {
+        int sum = 0;
+        for (int dy = 0; dy < 3; ++dy)
+          for (int dx = 0; dx < 3; ++dx)
+            sum += big.image.pixels[(static_cast<std::size_t>(3 * y + dy) * 3840 + static_cast<std::size_t>(3 * x + dx)) * 4 + static_cast<std::size_t>(c)];
+        const int shrunk = (sum + 4) / 9;
+        const int d = std::abs(shrunk - small.image.pixels[(static_cast<std::size_t>(y) * 1280 + static_cast<std::size_t>(x)) * 4 + static_cast<std::size_t>(c)]);
+        sumDiff += d;
+        far += d > 64 ? 1 : 0;
+      }
+  const double channels = 1280.0 * 720.0 * 3.0;
+  const double meanDiff = static_cast<double>(sumDiff) / channels, farShare = static_cast<double>(far) / channels;
+  MESSAGE("4K shrunk 3x vs 720: mean channel difference " << meanDiff << ", share differing by more than 64: " << farShare);
+  // Measured on this Mesa: 2.27 and 0.96% as the renderer is; 14.1 and 6.5% with its sizes left at
+  // their 720-line pixels (Metrics{1} in drawFrame), fonts still scaled. The limits sit between.
+  CHECK(meanDiff < 5.0);
+  CHECK(farShare < 0.025);
 }
