@@ -4,7 +4,7 @@
 //
 // The palette, phase by phase (no dithering anywhere, so a flat fill is one index everywhere and
 // an antialiased edge is a ramp of nearest colours):
-//   1. frame 0's colour census. If it holds <= 256 colours, they are the palette, exactly.
+//   1. frame 0's colour census. If it holds <= kPaletteSize (255) colours, they are the palette, exactly.
 //   2. otherwise its kExactColours most frequent colours (the flat fills, background, grid) are
 //      kept exactly and the rest are median-cut (Heckbert 1982, "Color image quantization for
 //      frame buffer display", boxes split at the weighted median of their longest axis, each box's

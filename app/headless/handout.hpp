@@ -32,7 +32,7 @@ struct HandoutStep {
 
 /// The handout in one language.
 struct HandoutPage {
-  std::string language;      // BCP 47 tag, also the image folder's name: "en" (later "zh")
+  std::string language;      // BCP 47 tag, also the image folder's name: "en" or "zh"
   std::string languageName;  // the switch's link text, in that language: "English", "中文"
   std::string title;         // <title> and <h1>
   std::string intro;         // paragraph under the title

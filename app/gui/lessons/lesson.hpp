@@ -54,7 +54,8 @@ LessonView describeSceneView(const AppState& state);
 /// Advances every time-driven lesson (advance) by dt seconds.
 void advanceLessons(AppState& state, float dtSeconds);
 
-/// "scene, factor-chain, polar, snuggle": the ids joined, for messages and --help.
+/// Every lesson's id in table order, joined by `separator` ("scene, factor-chain, ..."), for
+/// messages and --help.
 std::string lessonIdsJoined(std::string_view separator);
 
 /// The lesson Space and the arrows fall back to: the first with a playPause (the factor chain).
