@@ -1,6 +1,7 @@
 # Test suites, all registered with CTest.
 #   skewlab_core_tests : doctest unit and property tests of core/   (label: core)
 #   tests/cli          : the skewlab executable driven as a user would (label: cli)
+#   tests/text         : the catalogue, core's prose in Chinese, numbers (label: text)
 #   tests/render       : golden-image tests of the renderer          (label: render)
 #   tests/gui          : `skewlab app` driven by scripts, its golden  (labels: gui, render)
 #   tests/install      : find_package(skewlab) from a consumer        (label: install)
@@ -17,6 +18,7 @@ doctest_discover_tests(skewlab_core_tests PROPERTIES LABELS core)
 
 if(SKEWLAB_BUILD_APP)
   add_subdirectory(cli)
+  add_subdirectory(text)
   add_subdirectory(render)
   add_subdirectory(gui)
 endif()

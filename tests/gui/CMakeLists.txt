@@ -11,23 +11,12 @@ add_executable(skewlab_gui_image_compare image_compare.cpp)
 target_link_libraries(skewlab_gui_image_compare PRIVATE skewlab_headless)
 
 # The data behind the panels, without a window: the lesson registry, the Snuggle tab's row model
-# against core's candidate matrices, the catalogue's pseudo-locale (doctest).
+# against core's candidate matrices, the catalogue's pseudo-locale, the factor-chain view's caption,
+# the story's steps and narrations against core (doctest). The catalogue itself is tests/text's.
 add_executable(skewlab_gui_unit_tests gui_unit_tests.cpp story_tests.cpp)
-# The story tests read strings_zh.def as text: its rows are not compiled in until the Chinese
-# catalogue lands, and its Story section must already match strings.def's.
 target_link_libraries(skewlab_gui_unit_tests PRIVATE skewlab_gui doctest::doctest)
 skewlab_warnings(skewlab_gui_unit_tests)
 doctest_discover_tests(skewlab_gui_unit_tests TEST_PREFIX "gui.unit: " PROPERTIES LABELS gui)
-
-# The catalogue's two languages (keys, placeholders, fallback) and the --lang / locale parser.
-add_executable(skewlab_catalogue_test ${PROJECT_SOURCE_DIR}/tests/text/catalogue_test.cpp)
-target_link_libraries(skewlab_catalogue_test PRIVATE skewlab_text doctest::doctest)
-skewlab_warnings(skewlab_catalogue_test)
-doctest_discover_tests(skewlab_catalogue_test TEST_PREFIX "gui.unit: " PROPERTIES LABELS gui)
-add_executable(skewlab_core_text_test ${PROJECT_SOURCE_DIR}/tests/text/core_text_test.cpp)
-target_link_libraries(skewlab_core_text_test PRIVATE skewlab_text skewlab::core doctest::doctest)
-skewlab_warnings(skewlab_core_text_test)
-doctest_discover_tests(skewlab_core_text_test TEST_PREFIX "gui.unit: " PROPERTIES LABELS gui)
 
 # The text check: a pseudo-locale run logs every text ImGui drew; none may bypass the catalogue.
 add_executable(skewlab_gui_text_check text_check.cpp)

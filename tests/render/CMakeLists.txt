@@ -37,14 +37,6 @@ target_link_libraries(skewlab_font_atlas_test PRIVATE skewlab_headless doctest::
 skewlab_warnings(skewlab_font_atlas_test)
 doctest_discover_tests(skewlab_font_atlas_test TEST_PREFIX "render: " PROPERTIES LABELS render)
 
-# app/text's number formatters (one family for panels, captions, matrices lines and the CLI):
-# std only, header-only, so no GL, no ImGui.
-add_executable(skewlab_number_format_test ${PROJECT_SOURCE_DIR}/tests/text/number_format_test.cpp)
-target_include_directories(skewlab_number_format_test PRIVATE ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/tests/support)
-target_link_libraries(skewlab_number_format_test PRIVATE skewlab::core doctest::doctest)
-skewlab_warnings(skewlab_number_format_test)
-doctest_discover_tests(skewlab_number_format_test TEST_PREFIX "text: " PROPERTIES LABELS render)
-
 # The view's words: the factor-chain caption builder and the catalogue phrases (no GL context).
 add_executable(skewlab_caption_test caption_test.cpp)
 target_link_libraries(skewlab_caption_test PRIVATE skewlab_render doctest::doctest)
