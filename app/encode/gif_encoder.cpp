@@ -4,7 +4,7 @@
 //
 // The palette, phase by phase (no dithering anywhere, so a flat fill is one index everywhere and
 // an antialiased edge is a ramp of nearest colours):
-//   1. frame 0's colour census. If it holds <= 256 colours, they are the palette, exactly.
+//   1. frame 0's colour census. If it holds <= kPaletteSize (255) colours, they are the palette, exactly.
 //   2. otherwise its kExactColours most frequent colours (the flat fills, background, grid) are
 //      kept exactly and the rest are median-cut (Heckbert 1982, "Color image quantization for
 //      frame buffer display", boxes split at the weighted median of their longest axis, each box's
@@ -288,9 +288,8 @@ class GifEncoder final : public SequenceEncoder {
 EncoderResult makeGifEncoder(const std::filesystem::path& path, int width, int height, const EncodeOptions& options) {
   if (width <= 0 || height <= 0 || width > 65535 || height > 65535)
     return {nullptr, "cannot write " + path.string() + ": a GIF is 1 to 65535 pixels wide and high"};
-  if (options.fps < 1 || options.fps > 50)
-    return {nullptr, "cannot write " + path.string() + ": GIF delays are in 1/100 s and browsers slow frames shorter "
-                     "than 2/100 s, so a GIF takes --fps 1 to 50"};
+  if (std::string why = fpsProblem(SequenceFormat::gif, options.fps); !why.empty())
+    return {nullptr, "cannot write " + path.string() + ": " + why};
   auto encoder = std::make_unique<GifEncoder>(path, width, height, options);
   if (std::string error = encoder->open(); !error.empty()) return {nullptr, error};
   return {std::move(encoder), {}};

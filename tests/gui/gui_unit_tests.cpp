@@ -7,12 +7,15 @@
 #include "gui/app_state.hpp"
 #include "gui/lessons/lesson.hpp"
 #include "gui/lessons/snuggle_rows.hpp"
+#include "render/factor_chain_caption.hpp"
 #include "text/catalogue.hpp"
 
 #include <skewlab/decompose/snuggle.hpp>
+#include <skewlab/factor_chain.hpp>
 #include <skewlab/policy.hpp>
 #include <skewlab/scene.hpp>
 
+#include <limits>
 #include <set>
 #include <string>
 
@@ -152,17 +155,85 @@ TEST_CASE("app evaluation: node inherit applied when the policy accepts it, igno
   CHECK(state.world.world[1] == evaluateWorld(abc.hierarchy, "blender-none").world[1]);
   CHECK(gui::appliedInherits(state.scene.hierarchy, "blender-none")[1].empty());
   CHECK(gui::appliedInherits(state.scene.hierarchy, "fbx-rrss")[1] == "fbx-rrs");
-  // Compare all: one result per catalogue row, each the policy's own (with the overrides it accepts).
+  // Compare all: one result per catalogue row, each the policy's own with the overrides it accepts.
+  // The expectation comes from the catalogue's families (core's PolicyInfo::family: a per-node mode
+  // stays within one family), not from appliedInherits: a policy of fbx-rrs's family evaluates B
+  // with fbx-rrs, every other policy evaluates the scene without the override.
   state.compareAll = true;
   gui::evaluate(state);
   const auto catalog = policyCatalog();
   REQUIRE(state.allWorlds.size() == catalog.size());
+  const PolicyInfo* rrsInfo = findPolicyInfo("fbx-rrs");
+  REQUIRE(rrsInfo != nullptr);
+  Scene plain = abc;
+  plain.hierarchy[1].inherit.clear();
+  int withOverride = 0, without = 0;
   for (std::size_t i = 0; i < catalog.size(); ++i) {
     CAPTURE(catalog[i].name);
     auto policy = makePolicy<float>(catalog[i].name);
-    const std::vector<std::string> applied = gui::appliedInherits(abc.hierarchy, catalog[i].name);
-    const std::vector<std::string_view> views(applied.begin(), applied.end());
-    policy->setNodeInherit(views);
-    CHECK(state.allWorlds[i].world == policy->evaluate(abc.hierarchy).world);
+    REQUIRE(policy != nullptr);
+    if (catalog[i].family == rrsInfo->family) {
+      ++withOverride;
+      const std::string_view perNode[] = {"", "fbx-rrs", ""};  // A, B, C
+      REQUIRE(abc.hierarchy.size() == 3);
+      policy->setNodeInherit(perNode);
+      CHECK(state.allWorlds[i].world == policy->evaluate(plain.hierarchy).world);
+    } else {
+      ++without;
+      CHECK(state.allWorlds[i].world == policy->evaluate(plain.hierarchy).world);
+    }
   }
+  CHECK(withOverride > 1);  // fbx-rrs itself and at least one other mode of its family
+  CHECK(without > 0);
+}
+
+TEST_CASE("factor-chain lesson: the app's caption and chain line show core's step at fractional t") {
+  // Core's factorChainFrame: at lesson time t the transition under way is step ceil(t) (at least 1),
+  // so t = 2.5 is half-way to S ("step 3/5: U·K·Uᵀ = S"), 4.999 almost at M and 5 at M.
+  gui::AppState state = gui::makeInitialState(*makePreset("abc"));
+  REQUIRE(openLesson(state, "factor-chain"));
+  gui::evaluate(state);
+  REQUIRE(state.lessons.valid);
+  const LessonInfo* lesson = findLesson("factor-chain");
+  REQUIRE(lesson != nullptr);
+  const std::string& node = state.scene.hierarchy[state.selected].name;
+  for (const std::pair<float, int>& at : {std::pair{2.5f, 3}, std::pair{4.999f, 5}, std::pair{5.0f, 5}}) {
+    // Plain variables, not a structured binding: CAPTURE's lambda cannot capture one in clang 14.
+    const float t = at.first;
+    const int step = at.second;
+    CAPTURE(t);
+    REQUIRE(factorChainAt(state.lessons.decomposition, t).step == step);  // core's rule, as documented
+    state.chain.t = t;
+    const LessonView view = lesson->describeView(state);
+    REQUIRE(view.panels.size() == 1);
+    const render::FrameDesc& f = view.panels.front();
+    CHECK(f.caption == render::factorChainCaption(node, step));
+    const std::string shown = "step " + std::to_string(step) + "/" + std::to_string(kFactorChainSteps) + ": " +
+                              std::string(kFactorChainFormulas[static_cast<std::size_t>(step)]);
+    CHECK_MESSAGE(f.caption.ends_with(shown), f.caption);
+    REQUIRE(!f.panelLines.empty());
+    CHECK(f.panelLines.front() == render::factorChainLine(step));
+  }
+}
+
+TEST_CASE("Snuggle lesson: the previous-frame reference is core's TemporalSnuggle, gone after a not_finite result") {
+  gui::AppState state = gui::makeInitialState(*makePreset("abc"));
+  state.snuggle.previousFrameReference = true;
+  gui::evaluate(state);
+  REQUIRE((state.lessons.snuggled.status != DecomposeStatus::not_finite));
+  REQUIRE(state.snuggle.history.reference().has_value());  // this frame's U is the next frame's reference
+  CHECK(*state.snuggle.history.reference() == Mat3<double>(state.lessons.snuggled.U));
+  // B's world matrix stops being finite: its decomposition has no U to follow.
+  Hierarchy& h = state.scene.hierarchy;
+  const Vec3<float> scale = h[state.selected].local.scale;
+  h[state.selected].local.scale.x = std::numeric_limits<float>::infinity();
+  gui::evaluate(state);
+  REQUIRE((state.lessons.snuggled.status == DecomposeStatus::not_finite));
+  CHECK_FALSE(state.snuggle.history.reference().has_value());
+  // Finite again: B is snuggled towards I, as if selected afresh.
+  h[state.selected].local.scale = scale;
+  gui::evaluate(state);
+  const AffineDecomposition<float> fresh = affineDecompose(evaluateWorld(h, state.policy).world[static_cast<std::size_t>(state.selected)]);
+  CHECK(state.lessons.snuggled.snuggleIndex == fresh.snuggleIndex);
+  CHECK(state.lessons.snuggled.U == fresh.U);
 }
