@@ -15,7 +15,7 @@ SKEWLAB_PACKAGES=(
   libosmesa6-dev libglfw3-dev libimgui-dev libstb-dev fonts-dejavu-core fonts-wqy-microhei
   xvfb xauth
   libbenchmark-dev libeigen3-dev gnuplot-nox jq python3 strace
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev llvm
   libgif-dev libavcodec-dev libavformat-dev libswscale-dev libx264-dev chromium
 )
 
