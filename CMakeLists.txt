@@ -26,8 +26,14 @@ function(skewlab_warnings target)
   endif()
 endfunction()
 
-find_package(glm CONFIG REQUIRED)
-find_package(nlohmann_json CONFIG REQUIRED)
+if(EMSCRIPTEN)
+  # The browser build (preset web): core and its tests compiled to WebAssembly, run under node.
+  set(SKEWLAB_BUILD_APP OFF CACHE BOOL "" FORCE)
+  include(cmake/web_system_headers.cmake)
+else()
+  find_package(glm CONFIG REQUIRED)
+  find_package(nlohmann_json CONFIG REQUIRED)
+endif()
 include(GNUInstallDirs)
 
 add_subdirectory(core)
@@ -40,6 +46,9 @@ if(SKEWLAB_BUILD_TESTS)
 endif()
 
 # Installation: skewlab::core for other CMake projects via find_package(skewlab).
+if(EMSCRIPTEN)
+  return()
+endif()
 include(CMakePackageConfigHelpers)
 install(TARGETS skewlab_core EXPORT skewlabTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

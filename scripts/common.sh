@@ -17,6 +17,7 @@ SKEWLAB_PACKAGES=(
   libbenchmark-dev libeigen3-dev gnuplot-nox jq python3 strace
   clang libclang-rt-14-dev
   libgif-dev libavcodec-dev libavformat-dev libswscale-dev libx264-dev chromium
+  emscripten
 )
 
 skewlab_install_packages() {

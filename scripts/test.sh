@@ -7,6 +7,8 @@
 #      suite run under them. That suite includes the libFuzzer targets, each for SKEWLAB_FUZZ_SECONDS
 #      (default 30) with the fixed seed FUZZ_SEED (default 1; 0 = random), so a run is reproducible;
 #      ctest starts them first, beside the other tests.
+#   3. preset web: core and its suite compiled to WebAssembly by Debian's emscripten and run under
+#      node (label web), so that core's numbers hold in the browser build too.
 # Extra arguments go to every ctest call (e.g. -L core). SKEWLAB_QUICK=1 runs step 1 only.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 skewlab_install_packages
@@ -50,3 +52,11 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export FUZZ_SEED="${FUZZ_SEED:-1}" FUZZ_JOBS=1
 (cd "$SKEWLAB_ROOT/build/asan" && ctest --output-on-failure -j "$(nproc)" -LE packages "$@")
 echo "skewlab: asan tests (fuzzers included): $((SECONDS - stage_start)) s" >&2
+
+echo "skewlab: core's suite as WebAssembly under node (preset web, Debian's emscripten)" >&2
+stage_start=$SECONDS
+export NODE_PATH=/usr/share/nodejs  # emscripten's own JS tools import acorn from Debian's node modules
+(cd "$SKEWLAB_ROOT" && cmake --preset web >/dev/null)
+cmake --build "$SKEWLAB_ROOT/build/web" -j "$(nproc)"
+(cd "$SKEWLAB_ROOT/build/web" && ctest --output-on-failure -j "$(nproc)" "$@")
+echo "skewlab: web build and tests: $((SECONDS - stage_start)) s" >&2

@@ -6,17 +6,31 @@
 #   tests/install      : find_package(skewlab) from a consumer        (label: install)
 #   tests/packages     : every system file used comes from the package list (label: packages)
 #   tests/support      : shared helpers (RNG, norms, processes, the golden-image comparator)
-find_package(doctest CONFIG REQUIRED)
-include(doctest)
-# Debian's python3 (in scripts/common.sh's list), not whichever a PATH puts first: a test must not
-# pass only on a machine with a hand-installed interpreter.
-find_program(SKEWLAB_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+if(EMSCRIPTEN)
+  include(${SKEWLAB_DOCTEST_MODULE})
+else()
+  find_package(doctest CONFIG REQUIRED)
+  include(doctest)
+  # Debian's python3 (in scripts/common.sh's list), not whichever a PATH puts first: a test must not
+  # pass only on a machine with a hand-installed interpreter.
+  find_program(SKEWLAB_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+endif()
 
 file(GLOB SKEWLAB_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(skewlab_core_tests ${SKEWLAB_CORE_TEST_SOURCES})
 target_link_libraries(skewlab_core_tests PRIVATE skewlab::core doctest::doctest)
 target_include_directories(skewlab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 skewlab_warnings(skewlab_core_tests)
+if(EMSCRIPTEN)
+  # The same suite as WebAssembly under node (CMAKE_CROSSCOMPILING_EMULATOR, preset web): the data
+  # files it reads through node's own file system (NODERAWFS), a heap that grows.
+  target_link_options(skewlab_core_tests PRIVATE -sNODERAWFS=1 -sALLOW_MEMORY_GROWTH=1 -sTOTAL_STACK=1048576
+                      -sEXIT_RUNTIME=1)
+  # node's stdout counts as a terminal: no colour codes in the test list that discovery parses.
+  target_compile_definitions(skewlab_core_tests PRIVATE DOCTEST_CONFIG_COLORS_NONE)
+  doctest_discover_tests(skewlab_core_tests TEST_PREFIX "wasm: " PROPERTIES LABELS web)
+  return()
+endif()
 doctest_discover_tests(skewlab_core_tests PROPERTIES LABELS core)
 
 if(SKEWLAB_BUILD_APP)

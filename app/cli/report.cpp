@@ -2,7 +2,8 @@
 
 #include "text/number_format.hpp"
 
-#include <charconv>
+#include <skewlab/io/float_text.hpp>
+
 #include <cmath>
 #include <cstdlib>
 
@@ -10,9 +11,7 @@ namespace skewlab::cli {
 
 nlohmann::ordered_json jsonNumber(float value) {
   if (!std::isfinite(value)) return nullptr;
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, value);
-  return std::strtod(std::string(buf, r.ptr).c_str(), nullptr);
+  return shortestDecimal(value);
 }
 
 nlohmann::ordered_json jsonNumber(double value) {

@@ -3,6 +3,7 @@
 #include "scene_file.hpp"
 
 #include "atomic_write.hpp"
+#include "float_text.hpp"
 
 #include "../policy.hpp"
 
@@ -10,7 +11,6 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -389,11 +389,7 @@ SceneLoadResult loadSceneFile(const std::filesystem::path& path) {
 
 // The shortest decimal that reads back as the same float, as a JSON number: files say 0.1, not
 // 0.10000000149011612.
-Json floatNumber(float f) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, f);
-  return Json(std::strtod(std::string(buf, r.ptr).c_str(), nullptr));
-}
+Json floatNumber(float f) { return Json(shortestDecimal(f)); }
 
 Json floatArray(const Vec3<float>& v) { return Json::array({floatNumber(v.x), floatNumber(v.y), floatNumber(v.z)}); }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Shared helpers of the test_decompose_*.cpp suites: fixed matrices and an independent reference
-// polar factor (in long double, through glm only, never through core/decompose). The random source,
+// polar factor (in double-double, never through core/decompose). The random source,
 // eps, Frobenius norm and finiteness test are tests/support/test_support.hpp's.
+#include "double_double.hpp"
 #include "test_support.hpp"
 
 #include "conventions.hpp"
@@ -61,24 +62,48 @@ inline double angleByTrace(const Mat3<double>& r) {
 
 namespace skewlab::test {
 
-/// Reference polar factor in long double (x86-64: 64-bit mantissa, eps ~ 1e-19): scaled Newton with
-/// a fixed generous iteration count; written independently of core/decompose/polar.cpp.
+/// Reference polar factor in double-double (~106 bits, the same in every build: double_double.hpp):
+/// scaled Newton Q <- (g Q + Q^-T / g) / 2 with a fixed generous iteration count, Q^-T from the
+/// cofactors over the determinant; written independently of core/decompose/polar.cpp.
 template <class Scalar> Mat3<double> referencePolarFactor(const Mat3<Scalar>& x) {
-  using LD = long double;
-  Mat3<LD> q(x);
+  using DD = DoubleDouble;
+  DD q[3][3];
   // The polar factor of c X is that of X: normalise by a power of two (exact) so that the inverse of
-  // a subnormal X, and the double norms below, cannot overflow.
-  LD big = 0;
+  // a subnormal X, and the norms below, cannot overflow.
+  double big = 0;
   for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) big = std::max(big, std::abs(q[c][r]));
-  if (big > 0 && std::isfinite(big)) q = q * std::ldexp(LD(1), -std::ilogb(big));
+    for (int r = 0; r < 3; ++r) big = std::max(big, std::abs(static_cast<double>(x[c][r])));
+  // In two halves: 2^1074 for a subnormal X is not a double, 2^537 twice is.
+  const int e = big > 0 && std::isfinite(big) ? -std::ilogb(big) : 0;
+  const double half1 = std::ldexp(1.0, e / 2), half2 = std::ldexp(1.0, e - e / 2);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) q[c][r] = DD(static_cast<double>(x[c][r]) * half1 * half2);
   for (int i = 0; i < 60; ++i) {
-    const Mat3<LD> inv = glm::inverse(q);
-    LD g = 1;
-    if (i < 8) g = std::sqrt(LD(frobenius<double>(inv)) / LD(frobenius<double>(q)));
-    q = (q * g + glm::transpose(inv) / g) * LD(0.5);
+    // cof[c][r] = the cofactor of entry (c, r); Q^-T = cof / det (column-major like glm: q[column][row]).
+    DD cof[3][3];
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) {
+        const int c1 = (c + 1) % 3, c2 = (c + 2) % 3, r1 = (r + 1) % 3, r2 = (r + 2) % 3;
+        cof[c][r] = q[c1][r1] * q[c2][r2] - q[c1][r2] * q[c2][r1];
+      }
+    const DD det = q[0][0] * cof[0][0] + q[0][1] * cof[0][1] + q[0][2] * cof[0][2];
+    double nq = 0, ninv = 0;
+    DD invT[3][3];
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) {
+        invT[c][r] = cof[c][r] / det;
+        nq += static_cast<double>(q[c][r]) * static_cast<double>(q[c][r]);
+        ninv += static_cast<double>(invT[c][r]) * static_cast<double>(invT[c][r]);
+      }
+    // Any g > 0 converges; the scaling (in double, exact enough for a step size) only speeds it up.
+    const double g = i < 8 ? std::sqrt(std::sqrt(ninv / nq)) : 1.0;
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) q[c][r] = (q[c][r] * DD(g) + invT[c][r] / DD(g)) * DD(0.5);
   }
-  return Mat3<double>(q);
+  Mat3<double> out;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) out[c][r] = static_cast<double>(q[c][r]);
+  return out;
 }
 
 }  // namespace skewlab::test

@@ -267,6 +267,7 @@ TEST_CASE("a failed save leaves the previous file intact and loadable") {
       CHECK(r.error.find(path.string()) != std::string::npos);
     }
   }
+#if !defined(__EMSCRIPTEN__)  // WebAssembly has no processes to lower a file size limit in
   SUBCASE("the write fails part-way (file size limit, as on a full disk)") {
     // A child process lowers RLIMIT_FSIZE below the scene's size, so write() fails with EFBIG
     // after the first bytes: the same path as ENOSPC on a full disk.
@@ -284,6 +285,7 @@ TEST_CASE("a failed save leaves the previous file intact and loadable") {
     REQUIRE(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 42);
   }
+#endif
   SUBCASE("the target is a directory: rename fails after the temp file was written") {
     const auto target = dir / "a-directory";
     std::filesystem::create_directories(target / "inside");
