@@ -7,7 +7,7 @@ SKEWLAB_PRESET="${SKEWLAB_PRESET:-release}"
 SKEWLAB_BUILD_DIR="$SKEWLAB_ROOT/build/$SKEWLAB_PRESET"
 
 # Debian (bookworm) packages skewlab builds, tests and runs with: everything the app, `render`, the
-# handout and the tests open or run. tests/packages/audit.sh holds this list to what they really open
+# handout and the tests open or run. tests/packages/audit.py holds this list to what they really open
 # (each file's `dpkg -S` package must be one of these or one of their dependencies).
 SKEWLAB_PACKAGES=(
   cmake ninja-build g++ pkg-config
