@@ -1,6 +1,6 @@
 #pragma once
 // golden_image: the one golden-image comparator of the test suites (tests/render's doctest
-// goldens and tests/gui's skewlab_gui_image_compare). It compares two RGBA images and builds the
+// goldens and tests/gui's scenario tests). It compares two RGBA images and builds the
 // diff image; it does NOT read or write files, bless goldens or decide where failures go.
 #include "render/image.hpp"
 
