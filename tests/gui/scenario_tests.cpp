@@ -566,6 +566,7 @@ TEST_CASE("gui.every_lesson_renders_headless") {
   const auto all = gui::lessons();
   REQUIRE(!all.empty());
   const std::string help = runApp(0, {"--help"}).out;
+  render::RgbaImage first;
   for (const gui::LessonInfo* l : all) {
     const std::string id(l->id);
     CAPTURE(id);
@@ -574,8 +575,14 @@ TEST_CASE("gui.every_lesson_renders_headless") {
     const json state = dumpAfter(work("lesson." + id + ".json"), quoted({"--lesson", id, "--frames", "2", "--screenshot", png.string()}));
     CHECK(state.at("lesson") == id);
     CHECK(!state.at("viewText").empty());
-    CHECK(fs::exists(png));
+    REQUIRE(fs::exists(png));
     CHECK(help.find("\n  " + id + "  ") != std::string::npos);
+    // A whole frame at the default size, and the lesson's own: it differs from the first lesson's.
+    const render::RgbaImage image = readPngChecked(png).image;
+    CHECK(image.width == 1280);
+    CHECK(image.height == 720);
+    if (l == all.front()) first = image;
+    else CHECK(test::compareToGolden(image, first).differingPixels > 0);
   }
   const auto r = runApp(2, {"--lesson", "no-such-lesson", "--frames", "2", "--screenshot", work("lesson.png").string()});
   for (const gui::LessonInfo* l : all) CHECK_MESSAGE(r.err.find(std::string(l->id)) != std::string::npos, "the message should list " << l->id);
