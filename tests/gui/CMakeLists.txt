@@ -12,6 +12,12 @@ target_link_libraries(skewlab_gui_unit_tests PRIVATE skewlab_gui doctest::doctes
 skewlab_warnings(skewlab_gui_unit_tests)
 doctest_discover_tests(skewlab_gui_unit_tests TEST_PREFIX "gui.unit: " PROPERTIES LABELS gui)
 
+# The golden comparator as a command (ACTUAL GOLDEN DIFF): scripts/fresh-check.sh holds run.sh's
+# first frame in a fresh root to its golden with it.
+add_executable(skewlab_gui_image_compare image_compare.cpp)
+target_link_libraries(skewlab_gui_image_compare PRIVATE skewlab_headless)
+skewlab_warnings(skewlab_gui_image_compare)
+
 # The text check: a pseudo-locale run logs every text ImGui drew; none may bypass the catalogue.
 add_executable(skewlab_gui_text_check text_check.cpp)
 skewlab_warnings(skewlab_gui_text_check)
