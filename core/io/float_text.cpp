@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <initializer_list>
 
 #if !defined(__EMSCRIPTEN__)
 #include <charconv>
