@@ -18,6 +18,7 @@ skewlab_warnings(skewlab_cli)
 
 add_subdirectory(text)
 add_subdirectory(render)
+add_subdirectory(lessons)
 add_subdirectory(encode)
 add_subdirectory(headless)
 add_subdirectory(gui)

@@ -7,7 +7,6 @@ add_library(skewlab_gui STATIC
   app_command.cpp
   app_settings.cpp
   app_state.cpp
-  factor_chain.cpp
   frame_language.cpp
   frame_loop.cpp
   headless_app.cpp
@@ -22,14 +21,13 @@ add_library(skewlab_gui STATIC
   lessons/lesson_scene.cpp
   lessons/lesson_snuggle.cpp
   lessons/lesson_story.cpp
-  lessons/registry.cpp
+  lessons/panels.cpp
   menu_bar.cpp
   policy_panel.cpp
   presenter.cpp
   shortcuts.cpp
   state_dump.cpp
   story_frames.cpp
-  story_steps.cpp
   unsaved_changes.cpp
   widgets.cpp
   window_app.cpp)
@@ -38,7 +36,7 @@ target_include_directories(skewlab_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # app/CMakeLists.txt defines before this folder. skewlab_headless brings skewlab_render and the
 # project's own ImGui OpenGL3 backend.
 target_link_libraries(skewlab_gui
-  PUBLIC skewlab_headless skewlab_render skewlab::core
+  PUBLIC skewlab_lessons skewlab_headless skewlab_render skewlab::core
   PRIVATE skewlab_cli glfw nlohmann_json::nlohmann_json)
 skewlab_warnings(skewlab_gui)
 

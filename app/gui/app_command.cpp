@@ -6,7 +6,7 @@
 #include "gui/lessons/lesson.hpp"
 #include "gui/panels.hpp"
 #include "gui/presenter.hpp"
-#include "gui/story_steps.hpp"
+#include "lessons/story.hpp"
 
 #include "cli/args.hpp"
 #include "cli/scene_options.hpp"
@@ -15,6 +15,9 @@
 #include <optional>
 
 namespace skewlab::gui {
+
+using lessons::storySteps;
+using lessons::storyTitle;
 
 std::string appCommandHelp() {
   std::string s =
@@ -33,7 +36,7 @@ std::string appCommandHelp() {
        "  --compare NAME        the second policy (split view, dashed ghost)\n"
        "  --split               start in split view\n"
        "  --compare-all         start with every policy's result in small multiples\n"
-       "  --lesson NAME         " + lessonIdsJoined("|") + " (default: " + std::string(lessons().front()->id) + ")\n"
+       "  --lesson NAME         " + lessonIdsJoined("|") + " (default: " + std::string(allLessons().front()->id) + ")\n"
        "  --select NODE         the selected node (default: the second node, B in abc)\n"
        "  --set A=V             edit a parameter first, as in 'skewlab world --set'\n"
        "  --play                start the factor-chain lesson playing\n"
@@ -62,7 +65,7 @@ std::string appCommandHelp() {
        "  --window-frames N     window: close after N frames (with --screenshot: save the last one)\n"
        "  --benchmark-frames N  window: no vsync, time N frames, print median and 99th percentile\n\n"
        "lessons (the tabs, in order):\n";
-  for (const LessonInfo* l : lessons())
+  for (const LessonModel* l : allLessons())
     s += "  " + std::string(l->id) + "  \t" + text::tr(l->title) + ": " + text::tr(l->help) + "\n";
   s += "\nstory steps (--story --step N; `skewlab render --story` writes one frame each):\n";
   for (int i = 0; i < static_cast<int>(storySteps().size()); ++i) s += "  " + storyTitle(i) + "\n";
@@ -155,7 +158,7 @@ int runAppCommand(std::vector<std::string> args) {
   state.compareAll = compareAll;
   if (!lesson.empty()) state.lesson = lesson;
   // --play, and a benchmark of a playable lesson: the playable lesson (the factor chain) playing.
-  const LessonInfo* playable = playableLesson();
+  const LessonModel* playable = playableLesson();
   if (playable != nullptr && (play || (options.benchmarkFrames > 0 && currentLesson(state).id == playable->id))) {
     state.lesson = std::string(playable->id);
     playable->playPause(state);
@@ -167,7 +170,7 @@ int runAppCommand(std::vector<std::string> args) {
   }
   state.lessonTabRequested = true;
   if (story) {
-    state.story.step = storyStep.value_or(1) - 1;
+    lessons::stateOf<lessons::StoryState>(state).step = storyStep.value_or(1) - 1;
     startPresenting(state);
   }
 

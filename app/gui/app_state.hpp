@@ -1,61 +1,19 @@
 #pragma once
 // app_state: everything the interactive app knows between frames, as plain data, plus the edits
 // the panels make to the scene (add / delete / reparent / rename keep the hierarchy's invariants).
-// It does: hold the scene, selection, policy choice, lesson state and the per-frame core results
-// (world matrices from core policies). It does NOT draw, read input or talk to GL.
-#include <skewlab/decompose/affine.hpp>
-#include <skewlab/policies/decompose.hpp>
-#include <skewlab/policy.hpp>
-#include <skewlab/scene.hpp>
-
+// It does: extend the lessons' workspace (the document, the views, every lesson's state and core's
+// results: lessons/workspace.hpp) with what only the interactive app keeps (popups, text size,
+// widget positions). It does NOT draw, read input or talk to GL.
+#include "lessons/workspace.hpp"
 #include "render/text_layout.hpp"
 #include "text/catalogue.hpp"
 
 #include <filesystem>
 #include <map>
-#include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 namespace skewlab::gui {
-
-/// The factor-chain lesson: t runs over [0, kFactorChainSteps]; integer t is a keyframe.
-struct FactorChainState {
-  float t = 0.0f;
-  bool playing = false;
-  float stepsPerSecond = 0.5f;
-};
-
-struct PolarState {
-  int step = 0;  // iterate index shown (clamped per method)
-};
-
-struct SnuggleState {
-  bool previousFrameReference = false;  // false: snuggle towards I (Shoemake)
-  TemporalSnuggle<float> history;         // core's: the last frame's chosen U (for the temporal variant)
-  NodeIndex previousUNode = kNoParent;   // whose U that is: another node's U is no reference
-};
-
-/// The story lesson (story_steps.hpp): the step shown, presenter mode and the step's animation.
-struct StoryState {
-  int step = 0;             // 0-based row of storySteps()
-  int appliedStep = -1;     // the step whose scene setup is in place (-1: none yet)
-  bool presenting = false;  // presenter mode (F5, `skewlab app --story`): the view large, the narration under it
-  bool paused = false;      // the step's animation held (its slider still moves it)
-  float clock = 0.0f;       // seconds of the step's animation so far
-  // The document as it was before the first step replaced it (steps load presets), put back when
-  // the story is left for another lesson (story_steps.hpp, leaveStoryIfClosed).
-  struct SavedDocument {
-    Scene scene, originalScene;
-    std::filesystem::path path;
-    bool dirty = false;
-    NodeIndex selected = kNoParent;
-    std::string policy, comparePolicy;
-    bool splitView = false, ghostOverlay = true;
-  };
-  std::optional<SavedDocument> saved;
-};
 
 /// A request the panels make and the host (window or headless loop) carries out after the frame.
 struct HostRequests {
@@ -81,53 +39,13 @@ struct PanelScratch {
   std::string pendingPreset;  // Pending::preset: its name
 };
 
-/// What evaluate() last computed from. Equal inputs give equal core results, so evaluate() skips
-/// the work when nothing changed (a playing lesson re-evaluates nothing, only interpolates).
-struct EvaluatedInputs {
-  bool valid = false;
-  std::vector<std::pair<NodeIndex, Transform>> nodes;  // parent and local transform of each node
-  std::vector<std::string> inherits;                   // each node's inherit override
-  std::string policy, comparePolicy;
-  bool compareAll = false;
-  NodeIndex selected = kNoParent;
-  bool previousFrameReference = false;
-};
-
-/// Core results for the selected node, refreshed by evaluate() whenever its inputs changed.
-struct LessonResults {
-  bool valid = false;
-  AffineDecomposition<float> decomposition{};  // of the selected node's world matrix
-  PolarResult<float> polarPlain;               // Newton, keepIterates
-  PolarResult<float> polarScaled;              // scaled Newton, keepIterates
-  AffineDecomposition<float> snuggled{};       // snuggle towards I or the previous frame's U
-  Mat4<float> shearFree{1.0f};                 // recomposeShearFree(snuggled)
-};
-
-struct AppState {
-  // ---- The document.
-  Scene scene;
-  std::filesystem::path scenePath;  // empty: not saved yet (a preset)
-  bool dirty = false;
-
-  // ---- Selection and views.
-  NodeIndex selected = 0;
-  std::string policy;         // a core::policyCatalog() name
-  std::string comparePolicy;  // the second policy (split view / ghost)
-  bool splitView = false;
-  bool compareAll = false;  // the central view: every policy's result in small multiples
-  bool ghostOverlay = true;
-  std::string lesson;              // the open lesson's registry id (lessons/lesson.hpp); "": the first
-  bool lessonTabRequested = true;  // select the lesson's tab on the next frame (startup, hotkeys)
+struct AppState : lessons::Workspace {
+  // ---- View choices of the interactive app only.
   bool rowVectorView = false;      // Matrices panel: show transposes (the source text's convention)
   bool lockUniformScale = false;
   bool showHelp = false;
   int textSizePercent = 100;       // the panels' text (100: 15 px at 720 lines); kept in imgui.ini
   text::Language language = text::Language::en;  // View > Language (en / zh); kept in imgui.ini
-
-  FactorChainState chain;
-  PolarState polar;
-  SnuggleState snuggle;
-  StoryState story;
 
   // ---- Messages.
   std::string status;      // one line at the bottom ("saved scene.json", "screenshot: /path")
@@ -137,18 +55,6 @@ struct AppState {
   HostRequests requests;
 
   PanelScratch scratch;
-  Scene originalScene;  // as loaded: what R (reset node) goes back to
-
-  // ---- Core results of this frame (refreshed by evaluate() when `evaluated` no longer matches).
-  EvaluatedInputs evaluated;
-  LessonResults lessons;
-  std::unique_ptr<InheritancePolicy<float>> policyObject;
-  std::unique_ptr<InheritancePolicy<float>> comparePolicyObject;
-  WorldMatrices<float> world;
-  WorldMatrices<float> compareWorld;
-  // compareAll: one policy object and one result per catalogue row, in catalogue order.
-  std::vector<std::unique_ptr<InheritancePolicy<float>>> allPolicyObjects;
-  std::vector<WorldMatrices<float>> allWorlds;
 
   // ---- What the central view's text looked like last frame (sizes, lines as drawn), for --dump-state.
   std::vector<render::PanelTextReport> viewText;
@@ -164,21 +70,11 @@ struct AppState {
 /// A state showing `scene` with the first catalogue policy, the second as comparison.
 AppState makeInitialState(Scene scene);
 
-/// Brings the world matrices under both policies and the selected node's lesson results up to
-/// date (core does the math). Cheap when nothing changed since the last call; call it after edits.
-/// Recreates policy objects when their names changed.
-void evaluate(AppState& state);
-
-/// The node overrides policy `policy` applies: node i's inherit if `policy` accepts it
-/// (skewlab::nodeInheritError is empty), else empty (the node follows `policy`). The Inspector shows
-/// an override another family's policy cannot apply as not applied.
-std::vector<std::string> appliedInherits(const Hierarchy& h, std::string_view policy);
-
-/// Selects catalogue policy `index` (0-based). False if out of range.
-bool selectPolicyByIndex(AppState& state, std::size_t index);
-
-/// Replaces the document (selection and lesson state reset; policies kept).
-void replaceScene(AppState& state, Scene scene, std::filesystem::path path);
+// The workspace's rules (lessons/workspace.hpp), which the panels call on the app's state.
+using lessons::appliedInherits;
+using lessons::evaluate;
+using lessons::replaceScene;
+using lessons::selectPolicyByIndex;
 
 // ---- Hierarchy edits. Each returns an empty string on success, else one line saying why not.
 

@@ -5,6 +5,7 @@
 #include "gui/lessons/lesson.hpp"
 #include "gui/panels.hpp"
 #include "gui/presenter.hpp"
+#include "lessons/story.hpp"
 #include "render/camera.hpp"
 #include "render/palette.hpp"
 
@@ -15,16 +16,7 @@
 
 namespace skewlab::gui {
 
-LessonView describeCentralView(const AppState& s) {
-  const Hierarchy& h = s.scene.hierarchy;
-  const bool selection = s.lessons.valid && s.selected >= 0 && s.selected < h.size() &&
-                         static_cast<std::size_t>(s.selected) < s.world.world.size();
-  if (selection) {
-    LessonView view = currentLesson(s).describeView(s);
-    if (!view.panels.empty()) return view;
-  }
-  return describeSceneView(s);
-}
+LessonView describeCentralView(const AppState& s) { return describeCurrentView(s); }
 
 void applyAppStyle(float scale) {
   ImGui::StyleColorsLight();
@@ -76,7 +68,7 @@ void drawCentralView(AppState& state, render::Renderer& renderer, const render::
 void drawAppFrame(AppState& state, render::Renderer& renderer, const render::OverlayFonts& fonts, int width, int height,
                   float dtSeconds) {
   ImGui::PushFont(fonts.ui);
-  if (state.story.presenting) {  // F5 / --story: the view large, the narration under it, nothing else
+  if (lessons::stateOf<lessons::StoryState>(state).presenting) {  // F5 / --story: the view large, the narration under it, nothing else
     drawPresenterFrame(state, renderer, fonts, width, height, dtSeconds);
     ImGui::PopFont();
     ++state.frameIndex;

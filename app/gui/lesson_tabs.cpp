@@ -1,5 +1,5 @@
 // lesson_tabs: the right-hand tab group, one tab per row of the lesson registry (the open tab
-// picks the central view). It does NOT know any lesson: it iterates lessons().
+// picks the central view). It does NOT know any lesson: it iterates allLessons().
 #include "gui/lessons/lesson.hpp"
 #include "gui/panels.hpp"
 #include "gui/widgets.hpp"
@@ -10,7 +10,7 @@ void showLessonTabs(AppState& state, PanelRect rect) {
   beginFixedWindow(TextId::window_lessons, "lessons", rect, ImGuiWindowFlags_NoTitleBar);
   if (ImGui::BeginTabBar("lessons")) {
     const std::string_view open = currentLesson(state).id;
-    for (const LessonInfo* l : lessons()) {
+    for (const LessonModel* l : allLessons()) {
       const ImGuiTabItemFlags flags = state.lessonTabRequested && open == l->id ? ImGuiTabItemFlags_SetSelected : 0;
       const std::string id = "tab/" + std::string(l->id);
       const bool selected = ImGui::BeginTabItem(text::label(l->title, id).c_str(), nullptr, flags);
@@ -19,7 +19,7 @@ void showLessonTabs(AppState& state, PanelRect rect) {
       if (selected) {
         if (!state.lessonTabRequested) state.lesson = std::string(l->id);
         ImGui::BeginChild("tab-body");
-        l->drawPanel(state);
+        drawLessonPanel(state, *l);
         ImGui::EndChild();
         ImGui::EndTabItem();
       }

@@ -65,8 +65,8 @@ void viewMenu(AppState& state) {
   textSizeMenu(state);
   languageMenu(state);
   ImGui::Separator();
-  const LessonInfo& open = currentLesson(state);
-  for (const LessonInfo* l : lessons()) {
+  const LessonModel& open = currentLesson(state);
+  for (const LessonModel* l : allLessons()) {
     if (menuItem(state, trf(TextId::menu_lesson, tr(l->title)), "lesson-" + std::string(l->id), nullptr, l == &open)) {
       state.lesson = std::string(l->id);
       state.lessonTabRequested = true;

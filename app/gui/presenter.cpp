@@ -7,8 +7,8 @@
 #include "gui/frame_loop.hpp"
 #include "gui/lessons/lesson.hpp"
 #include "gui/panels.hpp"
-#include "gui/story_steps.hpp"
 #include "gui/widgets.hpp"
+#include "lessons/story.hpp"
 
 #include <GLFW/glfw3.h>  // key code constants only (io.KeysDown is indexed by GLFW key codes)
 #include <imgui.h>
@@ -19,6 +19,10 @@
 #include <vector>
 
 namespace skewlab::gui {
+
+using lessons::goToStoryStep;
+using lessons::StorySlider;
+using lessons::storyMovingNode;
 
 namespace {
 
@@ -76,29 +80,30 @@ void presenterKeys(AppState& state) {
 
 /// "step k of n", the keys, and the slider of the step's animation (dragging it moves the scene).
 void footer(AppState& state, const render::OverlayFonts& fonts, float width) {
-  const int n = static_cast<int>(storySteps().size());
-  ImGui::TextUnformatted(text::trf(TextId::story_step_of, state.story.step + 1, n).c_str());
-  const auto [lo, hi] = storyMotionRange(state);
+  lessons::StoryState& story = lessons::stateOf<lessons::StoryState>(state);
+  const int n = static_cast<int>(lessons::storySteps().size());
+  ImGui::TextUnformatted(text::trf(TextId::story_step_of, story.step + 1, n).c_str());
+  const auto [lo, hi] = lessons::storyMotionRange(state);
   if (hi > lo) {
     ImGui::SameLine(0.0f, ImGui::GetFontSize() * 1.5f);
-    const StoryStep& step = storySteps()[static_cast<std::size_t>(state.story.step)];
-    float value = storyMotionValue(state);
+    const lessons::StoryMotion& motion = *lessons::currentStoryStep(state).motion;
+    float value = lessons::storyMotionValue(state);
     bool changed = false;
-    if (step.motion == StoryMotion::polarIterates) {
+    if (motion.slider == StorySlider::iterate) {
       int i = static_cast<int>(std::lround(value));
       ImGui::SetNextItemWidth(width * 0.32f);
-      changed = ImGui::SliderInt("###story-slider", &i, static_cast<int>(lo), static_cast<int>(hi), tr(TextId::story_polar_slider));
+      changed = ImGui::SliderInt("###story-slider", &i, static_cast<int>(lo), static_cast<int>(hi), tr(motion.sliderFormat));
       value = static_cast<float>(i);
-    } else if (step.motion == StoryMotion::factorChain) {
+    } else if (motion.slider == StorySlider::time) {
       ImGui::SetNextItemWidth(width * 0.32f);
-      changed = ImGui::SliderFloat("###story-slider", &value, lo, hi, tr(TextId::story_chain_slider));
-    } else if (storyMovingNode(state) != kNoParent) {
+      changed = ImGui::SliderFloat("###story-slider", &value, lo, hi, tr(motion.sliderFormat));
+    } else if (motion.slider == StorySlider::rotation && storyMovingNode(state) != kNoParent) {
       ImGui::TextUnformatted(text::verbatim(state.scene.hierarchy[storyMovingNode(state)].name).c_str());
       ImGui::SameLine();
       ImGui::SetNextItemWidth(width * 0.32f);
-      changed = ImGui::SliderFloat("###story-slider", &value, lo, hi, tr(TextId::story_rotation_slider));
+      changed = ImGui::SliderFloat("###story-slider", &value, lo, hi, tr(motion.sliderFormat));
     }
-    if (changed) setStoryMotionValue(state, value);
+    if (changed) lessons::setStoryMotionValue(state, value);
     remember(state, "presenter/slider");
   }
   ImGui::PushFont(fonts.ui);
@@ -112,21 +117,21 @@ void footer(AppState& state, const render::OverlayFonts& fonts, float width) {
 float presenterBandHeight(int height) { return std::round(static_cast<float>(height) * 0.34f); }
 
 void startPresenting(AppState& state) {
-  openLesson(state, "story");
-  state.story.presenting = true;
-  ensureStoryStep(state);
+  openLesson(state, lessons::StoryState::kLessonId);
+  lessons::stateOf<lessons::StoryState>(state).presenting = true;
+  lessons::ensureStoryStep(state);
 }
 
 void stopPresenting(AppState& state) {
-  state.story.presenting = false;
+  lessons::stateOf<lessons::StoryState>(state).presenting = false;
   state.lessonTabRequested = true;
 }
 
 void drawPresenterFrame(AppState& state, render::Renderer& renderer, const render::OverlayFonts& fonts, int width, int height,
                         float dtSeconds) {
   presenterKeys(state);
-  if (!state.story.presenting) return;  // Esc: the next frame draws the panels
-  advanceLessons(state, dtSeconds);      // the story's step set up and animated (lesson_story.cpp)
+  if (!lessons::stateOf<lessons::StoryState>(state).presenting) return;  // Esc: the next frame draws the panels
+  advanceLessons(state, dtSeconds);      // the story's step set up and animated (app/lessons/story.cpp)
   evaluate(state);
   const float W = static_cast<float>(width), H = static_cast<float>(height);
   const float band = presenterBandHeight(height);
@@ -136,11 +141,11 @@ void drawPresenterFrame(AppState& state, render::Renderer& renderer, const rende
                    ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
   ImGui::PushFont(fonts.caption);
   ImGui::PushStyleColor(ImGuiCol_Text, kHighlight);
-  ImGui::TextUnformatted(storyTitle(state.story.step).c_str());
+  ImGui::TextUnformatted(lessons::storyTitle(lessons::stateOf<lessons::StoryState>(state).step).c_str());
   ImGui::PopStyleColor();
   ImGui::PopFont();
   ImGui::PushFont(fonts.label);
-  for (const std::string& line : proseLines(storyNarration(state), ImGui::GetContentRegionAvail().x))
+  for (const std::string& line : proseLines(lessons::storyNarration(state), ImGui::GetContentRegionAvail().x))
     ImGui::TextUnformatted(line.c_str());
   ImGui::SetCursorPosY(band - ImGui::GetFrameHeight() - pad * 0.6f);
   footer(state, fonts, W);

@@ -3,8 +3,8 @@
 // central view over the whole width, a band under it with the step's title, its narration, "step
 // k of n" and the step's one live slider; every other panel hidden. → / Space / PageDown go on,
 // ← / PageUp go back (what presenter clickers send), Esc or F5 leave. The step's animation plays
-// by itself and loops (story_steps.cpp).
-// It does NOT hold the steps (story_steps.hpp) or draw the view itself (frame_loop's drawCentralView).
+// by itself and loops (app/lessons/story.cpp).
+// It does NOT hold the steps (lessons/story.hpp) or draw the view itself (frame_loop's drawCentralView).
 #include "gui/app_state.hpp"
 #include "render/imgui_layer.hpp"
 #include "render/renderer.hpp"

@@ -68,10 +68,10 @@ void ctrlKeys(AppState& state) {
 
 /// Space and ← / →: the open lesson's, else the playable lesson's (opened first).
 void lessonKeys(AppState& state) {
-  const LessonInfo& open = currentLesson(state);
-  const LessonInfo* playable = playableLesson();
+  const LessonModel& open = currentLesson(state);
+  const LessonModel* playable = playableLesson();
   if (pressed(GLFW_KEY_SPACE)) {
-    const LessonInfo* l = open.playPause != nullptr ? &open : playable;
+    const LessonModel* l = open.playPause != nullptr ? &open : playable;
     if (l != nullptr) {
       openLesson(state, l->id);
       l->playPause(state);
@@ -79,7 +79,7 @@ void lessonKeys(AppState& state) {
   }
   const int dir = ImGui::IsKeyPressed(GLFW_KEY_RIGHT) ? 1 : ImGui::IsKeyPressed(GLFW_KEY_LEFT) ? -1 : 0;
   if (dir == 0) return;
-  const LessonInfo* l = open.step != nullptr ? &open : playable;
+  const LessonModel* l = open.step != nullptr ? &open : playable;
   if (l == nullptr || l->step == nullptr) return;
   l->step(state, dir);
   openLesson(state, l->id);

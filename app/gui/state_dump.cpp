@@ -3,7 +3,10 @@
 // It does NOT evaluate anything itself (the caller's state holds this frame's results).
 #include "gui/app_host.hpp"
 #include "gui/lessons/lesson.hpp"
-#include "gui/story_steps.hpp"
+#include "lessons/factor_chain.hpp"
+#include "lessons/polar.hpp"
+#include "lessons/snuggle.hpp"
+#include "lessons/story.hpp"
 
 #include <skewlab/io/atomic_write.hpp>
 #include <skewlab/io/scene_file.hpp>
@@ -25,8 +28,9 @@ std::string writeStateDump(const AppState& state, const std::filesystem::path& p
   j["selected"] = state.selected >= 0 && state.selected < h.size() ? nlohmann::ordered_json(h[state.selected].name)
                                                                   : nlohmann::ordered_json(nullptr);
   j["dirty"] = state.dirty;
-  j["factorChainT"] = state.chain.t;
-  j["story"] = {{"step", state.story.step + 1}, {"steps", storySteps().size()}, {"presenting", state.story.presenting}};
+  j["factorChainT"] = lessons::stateOf<lessons::FactorChainState>(state).t;
+  const lessons::StoryState& story = lessons::stateOf<lessons::StoryState>(state);
+  j["story"] = {{"step", story.step + 1}, {"steps", lessons::storySteps().size()}, {"presenting", story.presenting}};
   j["textSizePercent"] = state.textSizePercent;
   j["language"] = std::string(text::languageName(state.language));
   nlohmann::ordered_json world = nlohmann::ordered_json::object();
@@ -49,12 +53,13 @@ std::string writeStateDump(const AppState& state, const std::filesystem::path& p
   };
   for (const render::PanelTextReport& r : state.viewText) viewText.push_back({{"caption", fitted(r.caption)}, {"band", fitted(r.band)}});
   j["viewText"] = viewText;
-  if (state.lessons.valid) {
+  if (state.selection.valid) {
     // The Polar tab's ||Q_{i+1} - Q_i||, as core's polarDecompose returned them.
-    j["polarStepNorms"] = {{"plain", state.lessons.polarPlain.stepNorms}, {"scaled", state.lessons.polarScaled.stepNorms}};
-    j["polarStep"] = state.polar.step;
+    const lessons::PolarState& polar = lessons::stateOf<lessons::PolarState>(state);
+    j["polarStepNorms"] = {{"plain", polar.plain.stepNorms}, {"scaled", polar.scaled.stepNorms}};
+    j["polarStep"] = polar.step;
   }
-  if (state.lessons.valid) j["snuggleIndex"] = state.lessons.snuggled.snuggleIndex;  // the Snuggle tab's choice
+  if (state.selection.valid) j["snuggleIndex"] = lessons::stateOf<lessons::SnuggleState>(state).snuggled.snuggleIndex;  // the Snuggle tab's choice
   return writeFileAtomically(path, j.dump(2) + "\n").error;
 }
 

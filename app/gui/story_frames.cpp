@@ -8,7 +8,7 @@
 
 #include "gui/app_host.hpp"
 #include "gui/presenter.hpp"
-#include "gui/story_steps.hpp"
+#include "lessons/story.hpp"
 
 #include "cli/args.hpp"
 #include "encode/sequence_encoder.hpp"
@@ -29,6 +29,10 @@
 #include <optional>
 
 namespace skewlab::gui {
+
+using lessons::storyMotionSeconds;
+using lessons::storyNarration;
+using lessons::storySteps;
 
 namespace {
 
@@ -55,16 +59,10 @@ std::string frameName(int index) {
   return name;
 }
 
-/// A fresh state presenting step `index`, its animation `seconds` in (1/30 s steps).
+/// A fresh state presenting step `index`, its animation `seconds` in.
 AppState storyStateAt(int index, float seconds) {
   AppState state = makeInitialState(*makePreset("abc"));
-  state.story.step = index;
-  startPresenting(state);
-  constexpr float kDt = 1.0f / 30.0f;
-  for (float t = 0.0f; t + 0.5f * kDt < seconds; t += kDt) {
-    advanceStory(state, std::min(kDt, seconds - t));
-    evaluate(state);
-  }
+  lessons::presentStoryStepAt(state, index, seconds);
   return state;
 }
 
@@ -79,7 +77,7 @@ AppOptions hostOptions(const StoryRenderOptions& o) {
 /// Step `index` as the presenter shows it at its handout moment, to `file`.
 std::string renderStep(int index, const StoryRenderOptions& o, const fs::path& file) {
   AppState state = storyStateAt(index, storySteps()[static_cast<std::size_t>(index)].handoutSeconds);
-  state.story.paused = true;  // the handout holds the pose through the host's frames
+  lessons::stateOf<lessons::StoryState>(state).paused = true;  // the handout holds the pose through the host's frames
   AppOptions options = hostOptions(o);
   options.frames = 2;
   options.screenshot = file;

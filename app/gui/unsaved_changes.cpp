@@ -4,7 +4,7 @@
 // ("Save first" may go through "Save scene as"). Also the modal popups: path fields, rename, error.
 // It does NOT parse or write scene files itself (core/io's loadSceneFile / saveSceneFile).
 #include "gui/panels.hpp"
-#include "gui/story_steps.hpp"
+#include "lessons/story.hpp"
 #include "gui/widgets.hpp"
 
 #include <skewlab/io/scene_file.hpp>
@@ -225,7 +225,7 @@ void reportScreenshot(AppState& state, const std::filesystem::path& path, const 
 }
 
 void requestQuit(AppState& state) {
-  returnFromStoryIfUnsaved(state);  // the story showed presets over unsaved work: ask about that work
+  lessons::returnFromStoryIfUnsaved(state);  // the story showed presets over unsaved work: ask about that work
   askBefore(state, PanelScratch::Pending::quit);
 }
 

@@ -49,10 +49,16 @@ add_custom_command(
   COMMENT "Embedding GLSL shaders"
   VERBATIM)
 
+# What a frame shows, as data (frame_desc.hpp, describe_scene, the factor-chain caption): no GL, no
+# ImGui, so the lesson models (app/lessons) build on it below every host.
+add_library(skewlab_render_model STATIC describe_scene.cpp factor_chain_caption.cpp)
+target_include_directories(skewlab_render_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(skewlab_render_model PUBLIC skewlab::core skewlab_text glm::glm)
+set_target_properties(skewlab_render_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
+skewlab_warnings(skewlab_render_model)
+
 add_library(skewlab_render STATIC
   camera.cpp
-  describe_scene.cpp
-  factor_chain_caption.cpp
   gl_loader.cpp
   imgui_layer.cpp
   offscreen_target.cpp
@@ -63,7 +69,7 @@ add_library(skewlab_render STATIC
 target_include_directories(skewlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(skewlab_render SYSTEM PRIVATE ${SKEWLAB_IMGUI_BACKENDS_INCLUDE})
 target_link_libraries(skewlab_render
-  PUBLIC skewlab::core skewlab_text glm::glm PkgConfig::IMGUI
+  PUBLIC skewlab_render_model skewlab::core skewlab_text glm::glm PkgConfig::IMGUI
   INTERFACE skewlab_imgui_opengl3 $<TARGET_OBJECTS:skewlab_imgui_opengl3>)
 set_target_properties(skewlab_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 skewlab_warnings(skewlab_render)

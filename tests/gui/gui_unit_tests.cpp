@@ -6,7 +6,10 @@
 
 #include "gui/app_state.hpp"
 #include "gui/lessons/lesson.hpp"
-#include "gui/lessons/snuggle_rows.hpp"
+#include "lessons/snuggle.hpp"
+#include "lessons/factor_chain.hpp"
+#include "lessons/polar.hpp"
+#include "lessons/story.hpp"
 #include "render/factor_chain_caption.hpp"
 #include "text/catalogue.hpp"
 
@@ -21,19 +24,21 @@
 
 using namespace skewlab;
 using namespace skewlab::gui;
+using namespace skewlab::lessons;
 
 TEST_CASE("lesson registry: every row is complete, ids are unique and find themselves") {
-  const auto all = lessons();
+  const auto all = allLessons();
   REQUIRE(!all.empty());
   std::set<std::string_view> ids;
   int playable = 0;
-  for (const LessonInfo* l : all) {
+  for (const LessonModel* l : all) {
     CAPTURE(l->id);
     CHECK(!l->id.empty());
     CHECK(ids.insert(l->id).second);
     CHECK(findLesson(l->id) == l);
-    CHECK((l->drawPanel != nullptr));
     CHECK((l->describeView != nullptr));
+    // Its state exists in every workspace under its id, and a panel row names only registry ids.
+    if (l->makeState != nullptr) CHECK(Workspace{}.lessonStates.count(l->id) == 1);
     CHECK(std::string(text::tr(l->title)).size() > 0);
     CHECK(std::string(text::tr(l->help)).size() > 0);
     if (l->playPause != nullptr) ++playable;
@@ -49,12 +54,17 @@ TEST_CASE("lesson registry: every row is complete, ids are unique and find thems
   REQUIRE(playableLesson() != nullptr);
   CHECK((playableLesson()->step != nullptr));
   CHECK(lessonIdsJoined(", ").find(std::string(all.back()->id)) != std::string::npos);
+  for (const LessonPanel& p : lessonPanels()) {
+    CAPTURE(p.id);
+    CHECK(findLesson(p.id) != nullptr);
+    CHECK((p.draw != nullptr));
+  }
 }
 
 TEST_CASE("lesson registry: openLesson and currentLesson agree, and an unknown id changes nothing") {
   AppState state;
-  CHECK(&currentLesson(state) == lessons().front());  // the default is the first lesson
-  for (const LessonInfo* l : lessons()) {
+  CHECK(&currentLesson(state) == allLessons().front());  // the default is the first lesson
+  for (const LessonModel* l : allLessons()) {
     state.lessonTabRequested = false;
     CHECK(openLesson(state, l->id));
     CHECK(&currentLesson(state) == l);
@@ -193,8 +203,8 @@ TEST_CASE("factor-chain lesson: the app's caption and chain line show core's ste
   gui::AppState state = gui::makeInitialState(*makePreset("abc"));
   REQUIRE(openLesson(state, "factor-chain"));
   gui::evaluate(state);
-  REQUIRE(state.lessons.valid);
-  const LessonInfo* lesson = findLesson("factor-chain");
+  REQUIRE(state.selection.valid);
+  const LessonModel* lesson = findLesson("factor-chain");
   REQUIRE(lesson != nullptr);
   const std::string& node = state.scene.hierarchy[state.selected].name;
   for (const std::pair<float, int>& at : {std::pair{2.5f, 3}, std::pair{4.999f, 5}, std::pair{5.0f, 5}}) {
@@ -202,8 +212,8 @@ TEST_CASE("factor-chain lesson: the app's caption and chain line show core's ste
     const float t = at.first;
     const int step = at.second;
     CAPTURE(t);
-    REQUIRE(factorChainAt(state.lessons.decomposition, t).step == step);  // core's rule, as documented
-    state.chain.t = t;
+    REQUIRE(factorChainAt(state.selection.decomposition, t).step == step);  // core's rule, as documented
+    lessons::stateOf<lessons::FactorChainState>(state).t = t;
     const LessonView view = lesson->describeView(state);
     REQUIRE(view.panels.size() == 1);
     const render::FrameDesc& f = view.panels.front();
@@ -218,22 +228,22 @@ TEST_CASE("factor-chain lesson: the app's caption and chain line show core's ste
 
 TEST_CASE("Snuggle lesson: the previous-frame reference is core's TemporalSnuggle, gone after a not_finite result") {
   gui::AppState state = gui::makeInitialState(*makePreset("abc"));
-  state.snuggle.previousFrameReference = true;
+  lessons::stateOf<lessons::SnuggleState>(state).previousFrameReference = true;
   gui::evaluate(state);
-  REQUIRE((state.lessons.snuggled.status != DecomposeStatus::not_finite));
-  REQUIRE(state.snuggle.history.reference().has_value());  // this frame's U is the next frame's reference
-  CHECK(*state.snuggle.history.reference() == Mat3<double>(state.lessons.snuggled.U));
+  REQUIRE((lessons::stateOf<lessons::SnuggleState>(state).snuggled.status != DecomposeStatus::not_finite));
+  REQUIRE(lessons::stateOf<lessons::SnuggleState>(state).history.reference().has_value());  // this frame's U is the next frame's reference
+  CHECK(*lessons::stateOf<lessons::SnuggleState>(state).history.reference() == Mat3<double>(lessons::stateOf<lessons::SnuggleState>(state).snuggled.U));
   // B's world matrix stops being finite: its decomposition has no U to follow.
   Hierarchy& h = state.scene.hierarchy;
   const Vec3<float> scale = h[state.selected].local.scale;
   h[state.selected].local.scale.x = std::numeric_limits<float>::infinity();
   gui::evaluate(state);
-  REQUIRE((state.lessons.snuggled.status == DecomposeStatus::not_finite));
-  CHECK_FALSE(state.snuggle.history.reference().has_value());
+  REQUIRE((lessons::stateOf<lessons::SnuggleState>(state).snuggled.status == DecomposeStatus::not_finite));
+  CHECK_FALSE(lessons::stateOf<lessons::SnuggleState>(state).history.reference().has_value());
   // Finite again: B is snuggled towards I, as if selected afresh.
   h[state.selected].local.scale = scale;
   gui::evaluate(state);
   const AffineDecomposition<float> fresh = affineDecompose(evaluateWorld(h, state.policy).world[static_cast<std::size_t>(state.selected)]);
-  CHECK(state.lessons.snuggled.snuggleIndex == fresh.snuggleIndex);
-  CHECK(state.lessons.snuggled.U == fresh.U);
+  CHECK(lessons::stateOf<lessons::SnuggleState>(state).snuggled.snuggleIndex == fresh.snuggleIndex);
+  CHECK(lessons::stateOf<lessons::SnuggleState>(state).snuggled.U == fresh.U);
 }

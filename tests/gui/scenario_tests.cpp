@@ -10,7 +10,10 @@
 #include <doctest/doctest.h>
 
 #include "gui/lessons/lesson.hpp"
-#include "gui/story_steps.hpp"
+#include "lessons/story.hpp"
+#include "lessons/factor_chain.hpp"
+#include "lessons/polar.hpp"
+#include "lessons/snuggle.hpp"
 #include "headless/png_writer.hpp"
 #include "text/number_format.hpp"
 
@@ -563,11 +566,11 @@ TEST_CASE("gui.view_language_switches_live") {
 TEST_CASE("gui.every_lesson_renders_headless") {
   // Every row of the lesson registry opens with --lesson, draws its tab and its view headless, and
   // is the lesson the dump reports. --help lists every row; an unknown id is a usage error.
-  const auto all = gui::lessons();
+  const auto all = gui::allLessons();
   REQUIRE(!all.empty());
   const std::string help = runApp(0, {"--help"}).out;
   render::RgbaImage first;
-  for (const gui::LessonInfo* l : all) {
+  for (const gui::LessonModel* l : all) {
     const std::string id(l->id);
     CAPTURE(id);
     const fs::path png = work("lesson." + id + ".png");
@@ -585,7 +588,7 @@ TEST_CASE("gui.every_lesson_renders_headless") {
     else CHECK(test::compareToGolden(image, first).differingPixels > 0);
   }
   const auto r = runApp(2, {"--lesson", "no-such-lesson", "--frames", "2", "--screenshot", work("lesson.png").string()});
-  for (const gui::LessonInfo* l : all) CHECK_MESSAGE(r.err.find(std::string(l->id)) != std::string::npos, "the message should list " << l->id);
+  for (const gui::LessonModel* l : all) CHECK_MESSAGE(r.err.find(std::string(l->id)) != std::string::npos, "the message should list " << l->id);
   checkOneLineError(r);
 }
 
@@ -594,7 +597,7 @@ TEST_CASE("gui.pseudo_locale_every_text_from_catalogue") {
   // overlay, menus, a tooltip, a context menu and the popups: each text line ImGui drew must be
   // catalogue text or marked data (skewlab_gui_text_check says which line is neither).
   std::vector<std::string> runs;
-  for (const gui::LessonInfo* l : gui::lessons()) runs.push_back(quoted({"--lesson", std::string(l->id), "--frames", "3"}));
+  for (const gui::LessonModel* l : gui::allLessons()) runs.push_back(quoted({"--lesson", std::string(l->id), "--frames", "3"}));
   runs.push_back(quoted({"--split", "--frames", "3"}));
   runs.push_back(quoted({"--frames", "62", "--script", data("text_check_tour.script")}));
   runs.push_back(quoted({"--story", "--frames", "30", "--script", data("presenter_tour.script")}));
@@ -619,7 +622,7 @@ void checkStoryState(const std::string& script, int expectStep, bool expectPrese
   const json state = dumpAfter(work(script + ".json"), quoted(extra) + quoted({"--frames", "14", "--script", data(script)}));
   CHECK(state.at("story").at("step") == expectStep);
   CHECK(state.at("story").at("presenting") == expectPresenting);
-  CHECK(state.at("story").at("steps") == gui::storySteps().size());
+  CHECK(state.at("story").at("steps") == lessons::storySteps().size());
   CHECK(state.at("lesson") == "story");
 }
 

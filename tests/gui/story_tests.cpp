@@ -1,9 +1,12 @@
-// The story lesson's step table (gui/story_steps.hpp) without a window: every step complete in both
+// The story lesson's step table (lessons/story.hpp) without a window: every step complete in both
 // catalogue files, the narrations' numbers equal to core's, the steps' setups and motions.
 #include <doctest/doctest.h>
 
 #include "gui/lessons/lesson.hpp"
-#include "gui/story_steps.hpp"
+#include "lessons/story.hpp"
+#include "lessons/factor_chain.hpp"
+#include "lessons/polar.hpp"
+#include "lessons/snuggle.hpp"
 #include "text/catalogue.hpp"
 #include "text/number_format.hpp"
 
@@ -22,6 +25,7 @@
 
 using namespace skewlab;
 using namespace skewlab::gui;
+using namespace skewlab::lessons;
 
 namespace {
 
@@ -63,7 +67,7 @@ TEST_CASE("story: the source text's nine steps at least, each complete, in its o
     CHECK(std::string(text::tr(s.narration)).size() > 0);
     CHECK((s.setup != nullptr));
     CHECK((s.narrate != nullptr));
-    const LessonInfo* view = findLesson(s.viewLesson);
+    const LessonModel* view = findLesson(s.viewLesson);
     REQUIRE(view != nullptr);
     CHECK(view->id != "story");
   }
@@ -144,7 +148,7 @@ TEST_CASE("story: steps 5, 7 and 9 print core's decomposition of B") {
 
   // Step 7: the candidate count, the chosen candidate and its angle, snuggled towards I (Shoemake).
   const AppState snuggle = storyAt("snuggle");
-  REQUIRE(!snuggle.snuggle.previousFrameReference);
+  REQUIRE(!lessons::stateOf<lessons::SnuggleState>(snuggle).previousFrameReference);
   const AffineDecomposition<float> s = affineDecompose(worldOfB(snuggle));
   const std::string chosen = std::to_string(kSnuggleCandidateCount) + " candidates";
   const std::string index = "#" + std::to_string(s.snuggleIndex) + ", " + degreeText(degrees(s.snuggleAngleRad));
@@ -218,7 +222,7 @@ TEST_CASE("story: motions loop, pause, and follow the slider") {
   }
   setStoryMotionValue(state, 2.5f);
   CHECK(std::abs(storyMotionValue(state) - 2.5f) < 1e-4f);
-  state.story.paused = true;
+  lessons::stateOf<lessons::StoryState>(state).paused = true;
   advanceStory(state, 1.0f);
   CHECK(std::abs(storyMotionValue(state) - 2.5f) < 1e-4f);
 
@@ -234,10 +238,10 @@ TEST_CASE("story: motions loop, pause, and follow the slider") {
 
   AppState steps = storyAt("chain");
   goToStoryStep(steps, -1);
-  CHECK(steps.story.step == 0);
+  CHECK(lessons::stateOf<lessons::StoryState>(steps).step == 0);
   for (int i = 0; i < 20; ++i) goToStoryStep(steps, +1);
-  CHECK(steps.story.step == static_cast<int>(storySteps().size()) - 1);
-  CHECK(steps.story.appliedStep == steps.story.step);
+  CHECK(lessons::stateOf<lessons::StoryState>(steps).step == static_cast<int>(storySteps().size()) - 1);
+  CHECK(lessons::stateOf<lessons::StoryState>(steps).appliedStep == lessons::stateOf<lessons::StoryState>(steps).step);
 }
 
 TEST_CASE("story: leaving the story puts the teacher's document back, unsaved changes included") {
@@ -259,26 +263,26 @@ TEST_CASE("story: leaving the story puts the teacher's document back, unsaved ch
   CHECK(state.dirty);
   CHECK(state.selected == 3);
   CHECK(state.policy == "trs");
-  CHECK(state.story.appliedStep == -1);
+  CHECK(lessons::stateOf<lessons::StoryState>(state).appliedStep == -1);
 }
 
 TEST_CASE("story: quitting from presenter mode over unsaved work asks about that work") {
   AppState state = makeInitialState(*makePreset("deep"));
   state.dirty = true;
-  state.story.presenting = true;
+  lessons::stateOf<lessons::StoryState>(state).presenting = true;
   state.lesson = "story";
   applyStoryStep(state, 0);
   CHECK(!state.dirty);  // the story's preset, not the document
   returnFromStoryIfUnsaved(state);
-  CHECK(!state.story.presenting);
+  CHECK(!lessons::stateOf<lessons::StoryState>(state).presenting);
   CHECK(state.scene.name == "deep");
   CHECK(state.dirty);
 
   AppState clean = makeInitialState(*makePreset("deep"));
-  clean.story.presenting = true;
+  lessons::stateOf<lessons::StoryState>(clean).presenting = true;
   clean.lesson = "story";
   applyStoryStep(clean, 0);
   returnFromStoryIfUnsaved(clean);  // nothing unsaved underneath: the story stays
-  CHECK(clean.story.presenting);
+  CHECK(lessons::stateOf<lessons::StoryState>(clean).presenting);
   CHECK(clean.scene.name == "abc");
 }

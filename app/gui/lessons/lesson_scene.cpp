@@ -1,6 +1,6 @@
-// lesson_scene: the start-up lesson. Its tab, Matrices, shows the selected node's local and world
-// matrices, every factor of core's affineDecompose, and where the 16 floats sit in memory; its
-// view is the plain hierarchy under the chosen policy (and the second one: split or ghost).
+// lesson_scene: the start-up lesson's panel, Matrices: the selected node's local and world
+// matrices, every factor of core's affineDecompose, and where the 16 floats sit in memory. Its
+// view is the plain scene view (app/lessons/scene.cpp).
 // It does NOT compute anything: matrices come from core (toMatrix, policies, affineDecompose).
 #include "gui/lessons/lesson.hpp"
 #include "gui/widgets.hpp"
@@ -48,7 +48,7 @@ void localAndWorld(AppState& state, const Hierarchy::Node& node, bool transposed
 }
 
 void factorsOfWorld(const AppState& state, bool transposed) {
-  const LessonResults& l = state.lessons;
+  const lessons::SelectionResult& l = state.selection;
   if (!l.valid || !ImGui::CollapsingHeader(text::label(TextId::matrices_factors, "factors").c_str(), ImGuiTreeNodeFlags_DefaultOpen))
     return;
   const AffineDecomposition<float>& d = l.decomposition;
@@ -103,6 +103,8 @@ void memoryOrder(AppState& state) {
   tip(TextId::matrices_flat_tip);
 }
 
+}  // namespace
+
 void showMatricesPanel(AppState& state) {
   if (!hasSelection(state)) {
     selectNodeHint();
@@ -114,49 +116,5 @@ void showMatricesPanel(AppState& state) {
   factorsOfWorld(state, state.rowVectorView);
   memoryOrder(state);
 }
-
-}  // namespace
-
-LessonView describeSceneView(const AppState& s) {
-  const Hierarchy& h = s.scene.hierarchy;
-  render::SceneDescription desc;
-  desc.sceneName = s.scene.name;
-  desc.policyName = s.policy;
-  // The selected node's matrices line is the last one left out when a panel has too little room.
-  const auto describe = [&](const WorldMatrices<float>& world, const render::SceneDescription& d) {
-    render::FrameDesc f = render::describeScene(h, world, d);
-    if (s.selected >= 0 && static_cast<std::size_t>(s.selected) < f.panelLines.size()) f.emphasisedPanelLine = s.selected;
-    return f;
-  };
-  if (s.compareAll && s.allWorlds.size() == policyCatalog().size()) {
-    // Small multiples: one panel per catalogue policy (render's grid), no matrices lines (the
-    // caption carries the selected node's angle), so fifteen panels stay readable.
-    LessonView view;
-    const auto catalog = policyCatalog();
-    for (std::size_t i = 0; i < catalog.size(); ++i) {
-      render::SceneDescription d = desc;
-      d.policyName = std::string(catalog[i].name);
-      d.matricesPanel = false;
-      render::FrameDesc f = render::describeScene(h, s.allWorlds[i], d);
-      f.caption = render::comparePanelCaption(h, s.allWorlds[i], catalog[i].name, {}, s.selected, true);
-      view.panels.push_back(std::move(f));
-    }
-    return view;
-  }
-  if (s.splitView) {
-    render::SceneDescription second = desc;
-    second.policyName = s.comparePolicy;
-    return {{describe(s.world, desc), describe(s.compareWorld, second)}, {}};
-  }
-  if (s.ghostOverlay && s.comparePolicy != s.policy) {
-    desc.ghostWorld = &s.compareWorld;
-    desc.ghostPolicyName = s.comparePolicy;
-  }
-  return {{describe(s.world, desc)}, {}};
-}
-
-extern const LessonInfo kSceneLesson;
-const LessonInfo kSceneLesson{"scene", TextId::lesson_scene_title, TextId::lesson_scene_help, showMatricesPanel, describeSceneView,
-                              nullptr, nullptr, nullptr};
 
 }  // namespace skewlab::gui

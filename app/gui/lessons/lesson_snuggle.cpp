@@ -1,33 +1,21 @@
-// lesson_snuggle: Shoemake's snuggle. S = U K Uᵀ has 24 equivalent (U C_i, P_iᵀ k); the tab lists
-// them with their angle to the reference (I or the previous frame's U) and the one chosen; the
-// view draws the skewed world matrix (dashed) and its shear-free rebuild T·R·diag(f k).
+// lesson_snuggle: the Snuggle lesson's panel: the reference switch (I or the previous frame's U)
+// and the 24 candidates with core's angle to it, the chosen one marked. The lesson (state,
+// evaluation, view) is app/lessons/snuggle.
 // It does NOT choose or sign anything: candidates and angles are core's (kSnuggleCandidates,
 // affineDecompose with SnuggleAngles::all).
 #include "gui/lessons/lesson.hpp"
-#include "gui/lessons/lesson_view.hpp"
-#include "gui/lessons/snuggle_rows.hpp"
 #include "gui/widgets.hpp"
+#include "lessons/snuggle.hpp"
 
 #include <skewlab/transform.hpp>
 
 namespace skewlab::gui {
 
-SnuggleRowText snuggleRowText(int i, bool chosen) {
-  const SnuggleCandidateTerms& c = snuggleCandidateTerms(i);  // core's table: axes and signs
-  SnuggleRowText row;
-  row.index = (chosen ? "\xE2\x86\x92 " : "") + std::to_string(i);
-  for (int j = 0; j < 3; ++j) {
-    row.axes += "xyz"[c.axis[static_cast<std::size_t>(j)]];
-    row.signs += c.sign[static_cast<std::size_t>(j)] > 0 ? '+' : '-';
-  }
-  return row;
-}
-
 namespace {
 
 /// Reference I (Shoemake) or the previous frame's U (the temporal variant).
 void referenceSwitch(AppState& state) {
-  bool temporal = state.snuggle.previousFrameReference;
+  bool temporal = lessons::stateOf<lessons::SnuggleState>(state).previousFrameReference;
   if (ImGui::RadioButton(text::label(TextId::snuggle_reference_identity, "reference-identity").c_str(), !temporal))
     temporal = false;
   remember(state, "snuggle/reference-identity");
@@ -37,7 +25,7 @@ void referenceSwitch(AppState& state) {
   if (ImGui::RadioButton(previous.c_str(), temporal)) temporal = true;
   remember(state, "snuggle/reference-previous");
   tip(TextId::snuggle_reference_previous_tip);
-  state.snuggle.previousFrameReference = temporal;
+  lessons::stateOf<lessons::SnuggleState>(state).previousFrameReference = temporal;
 }
 
 void candidateTable(const AffineDecomposition<float>& d) {
@@ -54,7 +42,7 @@ void candidateTable(const AffineDecomposition<float>& d) {
     ImGui::TableNextRow();
     const bool chosen = i == d.snuggleIndex;
     if (chosen) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg1, ImGui::GetColorU32(kRowHighlight));
-    const SnuggleRowText row = snuggleRowText(i, chosen);
+    const lessons::SnuggleRowText row = lessons::snuggleRowText(i, chosen);
     ImGui::TableSetColumnIndex(0);
     ImGui::TextUnformatted(row.index.c_str());
     ImGui::TableSetColumnIndex(1);
@@ -68,38 +56,17 @@ void candidateTable(const AffineDecomposition<float>& d) {
   ImGui::EndTable();
 }
 
+}  // namespace
+
 void showSnugglePanel(AppState& state) {
-  if (!state.lessons.valid) {
+  if (!state.selection.valid) {
     selectNodeHint();
     return;
   }
   referenceSwitch(state);
-  const AffineDecomposition<float>& d = state.lessons.snuggled;
+  const AffineDecomposition<float>& d = lessons::stateOf<lessons::SnuggleState>(state).snuggled;
   ImGui::TextWrapped("%s", trf(TextId::snuggle_summary, d.snuggleIndex, fmt("%.2f", degrees(d.snuggleAngleRad)).c_str()).c_str());
   candidateTable(d);
 }
-
-/// The skewed world matrix (dashed) and its shear-free rebuild T·R·diag(f k).
-LessonView snuggleView(const AppState& s) {
-  const auto& node = s.scene.hierarchy[s.selected];
-  const Mat4<float>& world = s.world.world[static_cast<std::size_t>(s.selected)];
-  const AffineDecomposition<float>& d = s.lessons.snuggled;
-  render::FrameDesc f;
-  f.nodes.push_back(viewNode(trf(TextId::view_snuggle_skewed_node, node.name.c_str()), world, node.shape, s.selected, true));
-  f.nodes.push_back(viewNode(node.name, s.lessons.shearFree, node.shape, s.selected, false));
-  f.caption = trf(s.snuggle.previousFrameReference ? TextId::view_snuggle_caption_previous : TextId::view_snuggle_caption_identity,
-                  node.name.c_str(), d.snuggleIndex);
-  f.panelLines.push_back(trf(TextId::view_snuggle_line, text::formatShown("%.3f", d.k.x).c_str(), text::formatShown("%.3f", d.k.y).c_str(),
-                             text::formatShown("%.3f", d.k.z).c_str()));
-  LessonView view;
-  view.panels.push_back(std::move(f));
-  return view;
-}
-
-}  // namespace
-
-extern const LessonInfo kSnuggleLesson;
-const LessonInfo kSnuggleLesson{"snuggle",   TextId::lesson_snuggle_title, TextId::lesson_snuggle_help, showSnugglePanel,
-                                snuggleView, nullptr,                      nullptr,                     nullptr};
 
 }  // namespace skewlab::gui

@@ -1,5 +1,5 @@
 #pragma once
-// lesson_view: what the lessons' describeView functions share: a drawn node with core's skew
+// view_node: what the lessons' describeView functions share: a drawn node with core's skew
 // angle and the caption separator. It does NOT draw (render::Renderer does).
 #include "text/number_format.hpp"
 #include "render/describe_scene.hpp"
@@ -8,7 +8,7 @@
 
 #include <string>
 
-namespace skewlab::gui {
+namespace skewlab::lessons {
 
 /// A node of the central view: its world matrix, shape, colour index and core's xy angle.
 inline render::DrawNode viewNode(const std::string& name, const Mat4<float>& world, Shape shape, int color, bool ghost) {
@@ -17,4 +17,4 @@ inline render::DrawNode viewNode(const std::string& name, const Mat4<float>& wor
 
 inline constexpr const char* kViewDot = "  \xC2\xB7  ";  // between a caption's parts
 
-}  // namespace skewlab::gui
+}  // namespace skewlab::lessons
