@@ -33,11 +33,9 @@ const std::vector<Subcommand>& subcommands() {
       {"policies", "the policy catalogue (engine, setting, formula, source); which agree on a scene",
        cli::runPoliciesCommand},
       {"decompose", "M = T F R U K Uᵀ of one matrix, each factor labelled", cli::runDecomposeCommand},
-      {"render", "lesson frames to PNG without a display (OSMesa): scenes, policies, sweeps, factor chain, story",
-       // --story frames are the app's presenter mode run headless, so they live with the app (gui/).
-       [](std::vector<std::string> args) {
-         return gui::isStoryRender(args) ? gui::runStoryRenderCommand(std::move(args)) : headless::runRenderCommand(std::move(args));
-       }},
+      {"render", "frames without a display (OSMesa) to PNG, GIF, MP4 or a handout: scenes, policies, sweeps, every lesson",
+       // The story's frames are the app's presenter mode run headless, so the app (gui/) draws them.
+       [](std::vector<std::string> args) { return headless::runRenderCommand(std::move(args), gui::hostedLessonFrames()); }},
       {"app", "the interactive classroom app (GLFW + Dear ImGui); --frames N runs it headlessly",
        gui::runAppCommand},
   };

@@ -1,4 +1,4 @@
-// story_frames: `skewlab render --story` (see story_frames.hpp): for each step, a fresh app state in
+// story_frames: `skewlab render --lesson story` (see story_frames.hpp): for each step, a fresh app state in
 // presenter mode at that step, run through the headless host. A still is the step's animation run
 // up to its handoutSeconds (in 1/30 s steps, so frame-coherent policies see the history they would
 // on a projector), then held; an animation is the host's frames 1/fps apart from the step's start,
@@ -11,6 +11,7 @@
 #include "lessons/story.hpp"
 
 #include "cli/args.hpp"
+#include "headless/render_command.hpp"
 #include "encode/sequence_encoder.hpp"
 #include "headless/animation_writer.hpp"
 #include "headless/frame_languages.hpp"
@@ -22,6 +23,7 @@
 #include <skewlab/scene.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -38,17 +40,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct StoryRenderOptions {
-  std::optional<int> step;  // 1-based
-  std::optional<fs::path> outDir, output, html;
-  int width = 1920, height = 1080;
-  bool sizeGiven = false;
-  std::optional<int> fps, frames;
-  std::vector<std::string> languages;  // --lang tags; empty: the locale's
-  bool quiet = false;
-};
+using StoryRenderOptions = headless::RenderRequest;
 
-// GIF, MP4 and handout: a README / slide sized presenter frame (its text scales with the height).
+// Stills: a projector's frame. GIF, MP4 and handout: a README / slide sized presenter frame (its
+// text scales with the height).
+constexpr int kStillWidth = 1920, kStillHeight = 1080;
 constexpr int kAnimationWidth = 960, kAnimationHeight = 540;
 // The whole lesson as one animation: each step plays this long unless --frames says otherwise.
 constexpr int kSecondsPerStep = 3;
@@ -161,78 +157,43 @@ int writeStoryHandout(const StoryRenderOptions& o) {
   };
   if (const headless::HeadlessResult result = headless::writeHandout(images, pages, *o.html, options); !result)
     throw cli::InputError(result.error);
-  if (!o.quiet) std::cout << (*o.html / "index.html").string() << "\n";
+  if (!o.quiet) std::cout << (fs::path(*o.html) / "index.html").string() << "\n";
   return cli::kExitOk;
 }
 
-}  // namespace
-
-bool isStoryRender(const std::vector<std::string>& args) { return std::find(args.begin(), args.end(), "--story") != args.end(); }
-
-int runStoryRenderCommand(std::vector<std::string> args) {
-  StoryRenderOptions o;
+/// `render --lesson story` with a request the render command validated.
+int runStoryRender(const headless::RenderRequest& o) {
   const int steps = static_cast<int>(storySteps().size());
-  cli::ArgCursor cursor(std::move(args));
-  while (!cursor.done()) {
-    if (cursor.flag("--story")) continue;
-    if (auto v = cursor.option("--step")) o.step = static_cast<int>(cli::parseInteger(*v, "--step", 1, steps));
-    else if (auto d = cursor.option("--out")) o.outDir = *d;
-    else if (auto p = cursor.option("--output")) o.output = *p;
-    else if (auto h = cursor.option("--html")) o.html = *h;
-    else if (auto z = cursor.option("--size")) {
-      const cli::ImageSize size = cli::parseImageSize(*z, "--size");
-      o.width = size.width;
-      o.height = size.height;
-      o.sizeGiven = true;
-    } else if (auto f = cursor.option("--fps")) o.fps = static_cast<int>(cli::parseInteger(*f, "--fps", encode::kAnyFps.min, encode::kAnyFps.max));
-    else if (auto n = cursor.option("--frames")) o.frames = static_cast<int>(cli::parseInteger(*n, "--frames", 1, 100000));
-    else if (auto lang = cursor.option("--lang")) {
-      if (std::string error = headless::parseLanguageTags(*lang, o.languages); !error.empty()) throw cli::UsageError(error);
-    } else if (cursor.flag("--quiet")) o.quiet = true;
-    else throw cli::UsageError("--story: unknown or unsupported argument \"" + cursor.peek() + "\"");
-  }
-  if ((o.output ? 1 : 0) + (o.outDir ? 1 : 0) + (o.html ? 1 : 0) > 1)
-    throw cli::UsageError("give one of --output FILE, --out DIR or --html DIR");
-  if (!o.output && !o.outDir && !o.html)
-    throw cli::UsageError("say where to write: --output FILE.png (with --step N), --output FILE.gif|.mp4, --out DIR or --html DIR");
-  const std::optional<encode::SequenceFormat> animated = o.output ? encode::formatForPath(*o.output) : std::nullopt;
-  if (o.output && !animated && o.output->extension() != ".png")
-    throw cli::UsageError("--output wants a .png, .gif or .mp4 file, not \"" + o.output->string() + "\"");
-  if (o.output && !animated && !o.step)
-    throw cli::UsageError("--output FILE.png writes one step: add --step N (1-" + std::to_string(steps) + "), or write FILE.gif / FILE.mp4");
-  if (o.fps && !animated && !o.html) throw cli::UsageError("--fps belongs to --output FILE.gif or FILE.mp4 (or --html)");
-  if (o.fps && (animated || o.html))  // a handout's animations are GIFs
-    if (std::string why = encode::fpsProblem(animated.value_or(encode::SequenceFormat::gif), *o.fps); !why.empty())
-      throw cli::UsageError(why);
-  if (o.frames && !(animated && !o.step))
-    throw cli::UsageError("--frames N (frames per step) belongs to the whole lesson as --output FILE.gif or FILE.mp4");
-  if (o.html && o.step) throw cli::UsageError("--html writes every step: drop --step");
-  if ((animated || o.html) && !o.sizeGiven) o.width = kAnimationWidth, o.height = kAnimationHeight;
-
-  if (o.languages.size() > 1 && !o.html) throw cli::UsageError("--lang takes one language for frames (a list only with --html)");
-  headless::resolveFrameLanguages(o.languages);
-  text::setLanguage(text::parseLanguageName(o.languages.front()).value_or(text::Language::en));
-
   if (o.html) return writeStoryHandout(o);
-  if (animated) {
+  if (o.output && encode::formatForPath(*o.output)) {
     const int fps = o.fps.value_or(encode::EncodeOptions{}.fps);
     const std::string error = o.step ? writeAnimation(*o.step - 1, *o.step - 1, 0, o, *o.output)
                                      : writeAnimation(0, steps - 1, o.frames.value_or(kSecondsPerStep * fps), o, *o.output);
     if (!error.empty()) throw cli::InputError(error);
-    if (!o.quiet) std::cout << o.output->string() << "\n";
+    if (!o.quiet) std::cout << *o.output << "\n";
     return cli::kExitOk;
   }
   if (o.output) {
     if (std::string error = renderStep(*o.step - 1, o, *o.output); !error.empty()) throw cli::InputError(error);
-    if (!o.quiet) std::cout << o.output->string() << "\n";
+    if (!o.quiet) std::cout << *o.output << "\n";
     return cli::kExitOk;
   }
   if (std::string error = headless::prepareDirectory(*o.outDir); !error.empty()) throw cli::InputError(error);
   const int first = o.step ? *o.step - 1 : 0, last = o.step ? *o.step - 1 : steps - 1;
   for (int i = first; i <= last; ++i)
-    if (std::string error = renderStep(i, o, *o.outDir / frameName(i)); !error.empty()) throw cli::InputError(error);
-  if (!o.quiet) std::cout << (last - first + 1) << " frames in " << o.outDir->string() << "\n";
+    if (std::string error = renderStep(i, o, fs::path(*o.outDir) / frameName(i)); !error.empty()) throw cli::InputError(error);
+  if (!o.quiet) std::cout << (last - first + 1) << " frames in " << *o.outDir << "\n";
   return cli::kExitOk;
 }
+
+int storyStepCount() { return static_cast<int>(storySteps().size()); }
+
+const std::array<headless::HostedLessonFrames, 1> kHosted{{
+    {lessons::StoryState::kLessonId, storyStepCount, runStoryRender, kStillWidth, kStillHeight, kAnimationWidth, kAnimationHeight},
+}};
+
+}  // namespace
+
+std::span<const headless::HostedLessonFrames> hostedLessonFrames() { return kHosted; }
 
 }  // namespace skewlab::gui

@@ -28,5 +28,5 @@ skewlab_warnings(skewlab_render_bench)
 
 # `skewlab render`: command-line front of the headless renderer.
 add_library(skewlab_render_command STATIC render_command.cpp)
-target_link_libraries(skewlab_render_command PUBLIC skewlab_headless skewlab_cli)
+target_link_libraries(skewlab_render_command PUBLIC skewlab_headless skewlab_lessons skewlab_cli)
 skewlab_warnings(skewlab_render_command)

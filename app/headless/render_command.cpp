@@ -4,11 +4,9 @@
 #include "headless/frame_languages.hpp"
 #include "headless/handout.hpp"
 #include "headless/headless_renderer.hpp"
-#include "render/camera.hpp"
+#include "lessons/lesson.hpp"
 #include "render/describe_scene.hpp"
 #include "render/renderer.hpp"
-#include "render/factor_chain_caption.hpp"
-#include "render/imgui_layer.hpp"
 #include "text/number_format.hpp"
 #include "text/phrase.hpp"
 
@@ -16,8 +14,6 @@
 #include <cli/report.hpp>
 #include <cli/scene_options.hpp>
 
-#include <skewlab/decompose/affine.hpp>
-#include <skewlab/factor_chain.hpp>
 #include <skewlab/policy.hpp>
 
 #include <algorithm>
@@ -26,39 +22,134 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <optional>
 
 namespace skewlab::headless {
 namespace {
 
 using cli::UsageError;
+using Frames = std::vector<std::vector<render::FrameDesc>>;
 
 // The comparison grid's limit: 2 rows of 3 (render/renderer.hpp's panelGrid).
 constexpr std::size_t kMaxComparePanels = 6;
+// A lesson's sequence when --frames is not given.
+constexpr int kDefaultLessonFrames = 61;
 
-struct RenderOptions {
-  std::string sceneSpec = "abc";
-  std::optional<std::string> mode;  // unset: the scene file's "policy", else chain
-  std::vector<std::string> compare;
-  std::optional<std::string> ghost;
-  std::vector<std::string> sets;
-  std::optional<std::string> sweep;
-  std::optional<std::string> lesson;
-  std::string lessonNode = "B";
-  int lessonFrames = 61;
-  std::optional<double> lessonAt;
-  int width = 1280;
-  int height = 720;
-  bool sizeGiven = false;
-  std::optional<std::string> outDir;
-  std::optional<std::string> output;
-  std::optional<std::string> html;
-  std::vector<std::string> languages;  // --lang tags (en, zh); empty: the locale's
-  std::optional<int> fps;
-  std::optional<int> loop;
-  bool pingpong = false;
-  bool quiet = false;
-};
+const HostedLessonFrames* hostedFor(const RenderRequest& o, std::span<const HostedLessonFrames> hosted) {
+  if (!o.lesson) return nullptr;
+  for (const HostedLessonFrames& h : hosted)
+    if (h.lessonId == *o.lesson) return &h;
+  return nullptr;
+}
+
+// ---- The one parser.
+
+RenderRequest parse(std::vector<std::string> args) {
+  RenderRequest o;
+  cli::ArgCursor cursor(std::move(args));
+  const auto note = [&](std::string_view flag) { o.given.emplace_back(flag); };
+  while (!cursor.done()) {
+    const std::string flag = cursor.peek().substr(0, cursor.peek().find('='));
+    if (auto v = cursor.option("--scene")) o.sceneSpec = *v;
+    else if (auto m = cursor.option("--mode")) o.mode = cli::checkPolicy(*m);
+    else if (auto c = cursor.option("--compare")) {
+      o.compare.clear();
+      for (auto name : cli::split(*c, ',')) o.compare.push_back(cli::checkPolicy(cli::trim(name)));
+      if (o.compare.size() > kMaxComparePanels)
+        throw UsageError("--compare takes at most " + std::to_string(kMaxComparePanels) + " policies, got " +
+                         std::to_string(o.compare.size()));
+    } else if (auto g = cursor.option("--ghost")) o.ghost = cli::checkPolicy(*g);
+    else if (auto s = cursor.option("--set")) o.sets.push_back(*s);
+    else if (auto w = cursor.option("--sweep")) o.sweep = *w;
+    else if (auto l = cursor.option("--lesson")) {
+      if (lessons::findLesson(*l) == nullptr)
+        throw UsageError("unknown lesson \"" + *l + "\" (" + lessons::lessonIdsJoined(", ") + ")");
+      o.lesson = *l;
+    } else if (cursor.flag("--story")) o.lesson = "story";  // the story lesson's own flag, kept as a shorthand
+    else if (auto n = cursor.option("--node")) o.node = *n;
+    else if (auto f = cursor.option("--frames")) o.frames = static_cast<int>(cli::parseInteger(*f, "--frames", 1, 100000));
+    else if (auto t = cursor.option("--at")) o.at = cli::parseNumber(*t, "--at");
+    else if (auto st = cursor.option("--step")) o.step = static_cast<int>(cli::parseInteger(*st, "--step", 1, 1000));
+    else if (auto z = cursor.option("--size")) {
+      const cli::ImageSize size = cli::parseImageSize(*z, "--size");
+      o.width = size.width;
+      o.height = size.height;
+      o.sizeGiven = true;
+    } else if (auto d = cursor.option("--out")) o.outDir = *d;
+    else if (auto p = cursor.option("--output")) o.output = *p;
+    else if (auto h = cursor.option("--html")) o.html = *h;
+    else if (auto lang = cursor.option("--lang")) {
+      if (std::string error = parseLanguageTags(*lang, o.languages); !error.empty()) throw UsageError(error);
+    } else if (auto fps = cursor.option("--fps")) o.fps = static_cast<int>(cli::parseInteger(*fps, "--fps", encode::kAnyFps.min, encode::kAnyFps.max));
+    else if (auto loop = cursor.option("--loop")) o.loop = static_cast<int>(cli::parseInteger(*loop, "--loop", 0, 65535));
+    else if (cursor.flag("--pingpong")) o.pingpong = true;
+    else if (cursor.flag("--quiet")) o.quiet = true;
+    else throw UsageError("unknown argument \"" + cursor.peek() + "\"");
+    note(flag);
+  }
+  return o;
+}
+
+// ---- The one validator (flags that contradict each other or the source, before any work).
+
+std::optional<encode::SequenceFormat> animatedFormat(const RenderRequest& o) {
+  return o.output ? encode::formatForPath(*o.output) : std::nullopt;
+}
+
+void validateOutput(const RenderRequest& o) {
+  if ((o.output ? 1 : 0) + (o.outDir ? 1 : 0) + (o.html ? 1 : 0) > 1)
+    throw UsageError("give one of --output FILE, --out DIR or --html DIR");
+  if (!o.output && !o.outDir && !o.html)
+    throw UsageError("say where to write: --output FILE.png|.gif|.mp4, --out DIR or --html DIR");
+  const std::optional<encode::SequenceFormat> animated = animatedFormat(o);
+  if (o.output) {
+    std::string ext = std::filesystem::path(*o.output).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (!animated && ext != ".png")
+      throw UsageError("--output \"" + *o.output + "\": expected a .png, .gif or .mp4 file name");
+  }
+  if (o.fps && !animated && !o.html) throw UsageError("--fps belongs to --output FILE.gif or FILE.mp4 (or --html)");
+  if (o.loop && !animated && !o.html) throw UsageError("--loop belongs to --output FILE.gif (or --html)");
+  if (o.loop && animated == encode::SequenceFormat::mp4) throw UsageError("--loop: an MP4 has no loop count (players loop it)");
+  if (o.fps && (animated || o.html))  // a handout's animations are GIFs
+    if (std::string why = encode::fpsProblem(animated.value_or(encode::SequenceFormat::gif), *o.fps); !why.empty()) throw UsageError(why);
+  if (o.pingpong && o.html) throw UsageError("--pingpong and --html cannot be combined");
+  if (o.languages.size() > 1 && !o.html) throw UsageError("--lang takes one language for frames (a list only with --html)");
+}
+
+// A lesson another host draws takes only the flags it can honour.
+void validateHosted(RenderRequest& o, const HostedLessonFrames& h) {
+  static constexpr std::array<std::string_view, 11> kAccepted{"--lesson", "--story", "--step", "--out",  "--output", "--html",
+                                                              "--size",   "--fps",   "--frames", "--lang", "--quiet"};
+  for (const std::string& flag : o.given)
+    if (std::find(kAccepted.begin(), kAccepted.end(), flag) == kAccepted.end())
+      throw UsageError("--lesson " + *o.lesson + ": unsupported argument \"" + flag + "\"");
+  const int steps = h.stepCount();
+  if (o.step && *o.step > steps) throw UsageError("--step " + std::to_string(*o.step) + " is out of range [1, " + std::to_string(steps) + "]");
+  const bool animated = animatedFormat(o).has_value();
+  if (o.output && !animated && !o.step)
+    throw UsageError("--output FILE.png writes one step: add --step N (1-" + std::to_string(steps) + "), or write FILE.gif / FILE.mp4");
+  if (o.frames && !(animated && !o.step))
+    throw UsageError("--frames N (frames per step) belongs to the whole lesson as --output FILE.gif or FILE.mp4");
+  if (o.html && o.step) throw UsageError("--html writes every step: drop --step");
+  if (!o.sizeGiven) {
+    const bool small = animated || o.html;
+    o.width = small ? h.animationWidth : h.stillWidth;
+    o.height = small ? h.animationHeight : h.stillHeight;
+  }
+}
+
+void validateDrawn(RenderRequest& o) {
+  if (o.step) throw UsageError("--step N belongs to a lesson drawn by the app (--lesson story)");
+  if (o.html && o.at) throw UsageError("--html and --at cannot be combined (the handout shows every step)");
+  if (o.lesson && o.sweep) throw UsageError("--lesson and --sweep cannot be combined");
+  if (o.lesson && !o.compare.empty()) throw UsageError("--lesson and --compare cannot be combined");
+  if (!o.lesson && (o.at || o.node)) throw UsageError("--at and --node belong to --lesson ID");
+  if (!o.lesson && o.frames) throw UsageError("--frames belongs to --lesson ID (a sweep's length is its STEPS)");
+  if (!o.sizeGiven && o.html) o.width = 640, o.height = 360;
+  if (!o.sizeGiven && o.compare.size() > static_cast<std::size_t>(render::kPanelsInOneRow)) o.width = 1920, o.height = 1080;
+}
+
+// ---- Frame sources.
 
 // One policy object per panel, kept across the frames of a sweep (temporal policies carry state).
 struct PanelPolicy {
@@ -75,7 +166,7 @@ std::string parameterCaption(const cli::SweepSpec& sweep, double value) {
 }
 
 // The scene frames of one step: a panel per policy.
-std::vector<render::FrameDesc> scenePanels(const Scene& scene, std::vector<PanelPolicy>& panels, const RenderOptions& o,
+std::vector<render::FrameDesc> scenePanels(const Scene& scene, std::vector<PanelPolicy>& panels, const RenderRequest& o,
                                            const std::string& parameterText) {
   std::vector<render::FrameDesc> out;
   for (auto& p : panels) {
@@ -95,67 +186,87 @@ std::vector<render::FrameDesc> scenePanels(const Scene& scene, std::vector<Panel
   return out;
 }
 
-std::string vecText(const Vec3<float>& v) {
-  return "(" + text::fixed(v.x, 3) + ", " + text::fixed(v.y, 3) + ", " + text::fixed(v.z, 3) + ")";
-}
-
-// The factor-chain lesson frame at `time`: the node's rectangle drawn with core's chain matrix.
-render::FrameDesc lessonPanel(const Scene& scene, NodeIndex node, const AffineDecomposition<float>& d,
-                              const std::string& policyName, float time) {
-  const FactorChainFrame<float> f = factorChainAt(d, time);
-  Hierarchy single;
-  NodeT<float> copy = scene.hierarchy[node];
-  copy.parent = kNoParent;
-  single.add(copy);
-  const WorldMatrices<float> now{{f.matrix}}, before{{f.previousStage}};
-  render::SceneDescription description;
-  description.sceneName = scene.name;
-  description.policyName = policyName;
-  description.parameterText = render::factorChainCaption(copy.name, f.step);
-  description.ghostWorld = &before;
-  description.ghostPolicyName = text::tr(text::TextId::render_factor_chain_previous);
-  render::FrameDesc frame = render::describeScene(single, now, description);
-  frame.panelLines.insert(frame.panelLines.begin(), render::factorChainLine(f.step));
-  frame.panelLines.push_back(text::phrase(text::TextId::render_factor_chain_factors, vecText(d.k), d.f < 0 ? "-1" : "+1",
-                                          vecText(d.t), text::fixed(f.fraction * 100.0, 0)));
-  return frame;
-}
-
-// Frame i of a sequence played forward then back (ends not doubled): 0 1 2 3 2 1.
-int pingpongIndex(int i, int count) { return i < count ? i : 2 * (count - 1) - i; }
-
-// The factor-chain lesson as handout steps: step s animates lesson time s-1 -> s over about
-// `frames` / 5 frames; its picture is the chain at time s. Words from the catalogue ("Handout").
-HandoutPage factorChainHandout(const Scene& scene, NodeIndex node, const AffineDecomposition<float>& d,
-                               const RenderOptions& o) {
-  using text::TextId;
-  static constexpr std::array<std::array<TextId, 2>, kFactorChainSteps> kSteps{{
-      {TextId::handout_factor_chain_step1_title, TextId::handout_factor_chain_step1_text},
-      {TextId::handout_factor_chain_step2_title, TextId::handout_factor_chain_step2_text},
-      {TextId::handout_factor_chain_step3_title, TextId::handout_factor_chain_step3_text},
-      {TextId::handout_factor_chain_step4_title, TextId::handout_factor_chain_step4_text},
-      {TextId::handout_factor_chain_step5_title, TextId::handout_factor_chain_step5_text},
-  }};
-  HandoutPage page = catalogueHandoutPage(std::string(text::languageName(text::currentLanguage())));
-  const std::string& name = scene.hierarchy[node].name;
+/// The scene (or a sweep of it): a frame per sweep step, a panel per policy.
+Frames sceneFrames(Scene scene, const RenderRequest& o) {
   const std::string mode = cli::effectiveMode(o.mode, scene);
-  page.title = text::phrase(TextId::handout_factor_chain_title, name);
-  page.intro = text::phrase(TextId::handout_factor_chain_intro, name, mode);
-  const int perStep = std::max(2, (o.lessonFrames + kFactorChainSteps - 1) / kFactorChainSteps);
-  std::vector<std::vector<render::FrameDesc>> all;
-  for (int s = 1; s <= kFactorChainSteps; ++s) {
-    HandoutStep step;
-    const std::string n = std::to_string(s), formula(kFactorChainFormulas[static_cast<std::size_t>(s)]);
-    step.title = text::tr(kSteps[static_cast<std::size_t>(s - 1)][0]);
-    step.narration = text::tr(kSteps[static_cast<std::size_t>(s - 1)][1]);
-    step.pictureAlt = text::phrase(TextId::handout_picture_alt, n, name, formula);
-    step.animationAlt = text::phrase(TextId::handout_animation_alt, n, name, formula);
-    step.picture = {lessonPanel(scene, node, d, mode, float(s))};
-    for (int i = 0; i < perStep; ++i)
-      step.animation.push_back({lessonPanel(scene, node, d, mode, float(s - 1) + float(i) / float(perStep - 1))});
-    page.steps.push_back(std::move(step));
+  std::optional<cli::SweepSpec> sweep;
+  if (o.sweep) sweep = cli::parseSweep(*o.sweep, scene);
+  std::vector<PanelPolicy> panels;
+  for (const auto& name : o.compare.empty() ? std::vector<std::string>{mode} : o.compare)
+    panels.push_back({name, cli::makeScenePolicy(scene, name), o.ghost ? cli::makeScenePolicy(scene, *o.ghost) : nullptr});
+  Frames frames;
+  for (int step = 0; step < (sweep ? sweep->steps : 1); ++step) {
+    std::string parameter;
+    if (sweep) {
+      cli::setParameter(scene, sweep->parameter, {sweep->valueAt(step)});
+      parameter = parameterCaption(*sweep, sweep->valueAt(step));
+    }
+    frames.push_back(scenePanels(scene, panels, o, parameter));
   }
-  // One framing for the whole handout, so the pictures of consecutive steps line up.
+  return frames;
+}
+
+/// A lesson of the registry on the scene: its workspace set up (policy, node), evaluated.
+struct LessonSource {
+  const lessons::LessonModel* lesson = nullptr;
+  lessons::Workspace workspace;
+  float duration = 0.0f;  // lesson time of one pass (0: a still)
+
+  /// The frame at lesson time t: the lesson's own headless frame, else its view.
+  std::vector<render::FrameDesc> frameAt(float t) {
+    if (lesson->motion.seek != nullptr) lesson->motion.seek(workspace, t);
+    lessons::evaluate(workspace);
+    if (lesson->motion.describeFrame != nullptr) return lesson->motion.describeFrame(workspace, t);
+    return lessons::describeCurrentView(workspace).panels;
+  }
+  /// The frames the camera must also fit at t (held still over the sequence).
+  std::vector<render::FrameDesc> framingAt() const {
+    return lesson->motion.describeFrame != nullptr ? std::vector<render::FrameDesc>{} : lessons::describeCurrentView(workspace).framing;
+  }
+};
+
+LessonSource openLessonSource(Scene scene, const RenderRequest& o) {
+  LessonSource s;
+  s.lesson = lessons::findLesson(*o.lesson);
+  lessons::Workspace& w = s.workspace;
+  const std::string mode = cli::effectiveMode(o.mode, scene);
+  lessons::initWorkspace(w, std::move(scene));
+  w.policy = mode;
+  const std::string node = o.node.value_or("B");
+  if (const auto found = w.scene.hierarchy.find(node)) w.selected = *found;
+  else if (o.node) throw UsageError("--node: no node \"" + node + "\" in scene " + w.scene.name);
+  lessons::openLesson(w, s.lesson->id);
+  lessons::evaluate(w);
+  if (w.selection.valid && w.selection.decomposition.status == DecomposeStatus::not_finite)
+    throw cli::InputError("node " + w.scene.hierarchy[w.selected].name + "'s world matrix is not finite; nothing to decompose");
+  s.duration = lessons::lessonDuration(*s.lesson, w);
+  if (o.at && (*o.at < 0 || *o.at > s.duration))
+    throw UsageError("--at takes a lesson time from 0 to " + text::formatShown("%g", s.duration) + " for lesson " + std::string(s.lesson->id));
+  return s;
+}
+
+/// The lesson's frames: one at --at T, else --frames N spread over one pass (default 61, or one per
+/// step of a discrete lesson; a still lesson: one frame).
+Frames lessonFrames(LessonSource& s, const RenderRequest& o) {
+  Frames frames;
+  if (o.at) return {s.frameAt(static_cast<float>(*o.at))};
+  const int steps = static_cast<int>(s.duration + 0.5f) + 1;
+  const int count = s.duration > 0.0f ? o.frames.value_or(s.lesson->motion.discrete ? steps : kDefaultLessonFrames) : 1;
+  std::vector<render::FrameDesc> framing;
+  for (int i = 0; i < count; ++i) {
+    const float t = count == 1 ? 0.0f : s.duration * float(i) / float(count - 1);
+    frames.push_back(s.frameAt(t));
+    for (render::FrameDesc& f : s.framingAt()) framing.push_back(std::move(f));
+  }
+  if (!framing.empty()) frames.push_back(std::move(framing));  // shared framing only; dropped below
+  return frames;
+}
+
+// ---- Handouts: every source as one page per language.
+
+// One framing for the whole handout, so the pictures of consecutive steps line up.
+void shareHandoutFraming(HandoutPage& page) {
+  Frames all;
   for (auto& step : page.steps) {
     all.push_back(step.picture);
     for (auto& f : step.animation) all.push_back(f);
@@ -166,71 +277,76 @@ HandoutPage factorChainHandout(const Scene& scene, NodeIndex node, const AffineD
     step.picture = all[k++];
     for (auto& f : step.animation) f = all[k++];
   }
+}
+
+/// A lesson with narration rows: step s pictures lesson time duration * s / n, its animation the
+/// time before it (about --frames / n frames).
+HandoutPage narratedHandout(LessonSource& s, const RenderRequest& o, const std::string& tag) {
+  using text::TextId;
+  const lessons::LessonNarration& n = *s.lesson->narration;
+  HandoutPage page = catalogueHandoutPage(tag);
+  const std::string& name = s.workspace.scene.hierarchy[s.workspace.selected].name;
+  page.title = text::phrase(n.title, name);
+  page.intro = text::phrase(n.intro, name, s.workspace.policy);
+  const int count = static_cast<int>(n.steps.size());
+  const int perStep = std::max(2, (o.frames.value_or(kDefaultLessonFrames) + count - 1) / count);
+  for (int k = 1; k <= count; ++k) {
+    const lessons::NarrationStep& row = n.steps[static_cast<std::size_t>(k - 1)];
+    const float t0 = s.duration * float(k - 1) / float(count), t1 = s.duration * float(k) / float(count);
+    HandoutStep step;
+    step.title = text::tr(row.title);
+    step.narration = text::tr(row.text);
+    step.pictureAlt = text::phrase(n.pictureAlt, std::to_string(k), name, std::string(row.term));
+    step.animationAlt = text::phrase(n.animationAlt, std::to_string(k), name, std::string(row.term));
+    step.picture = s.frameAt(t1);
+    for (int i = 0; i < perStep; ++i) step.animation.push_back(s.frameAt(t0 + (t1 - t0) * float(i) / float(perStep - 1)));
+    page.steps.push_back(std::move(step));
+  }
   return page;
 }
 
-}  // namespace
-
-namespace {
-std::string fpsText(encode::FpsRange r) { return std::to_string(r.min) + "-" + std::to_string(r.max); }
-}  // namespace
-
-std::string renderHelp() {
-  return "usage: skewlab render [--scene abc|PATH] [--mode POLICY] [--compare P1,P2,...] [--ghost POLICY]\n"
-         "                      [--set NODE.FIELD=VALUE ...] [--sweep NODE.FIELD.C=FROM:TO:STEPS]\n"
-         "                      [--lesson factor-chain [--node NAME] [--frames N | --at T]]\n"
-         "                      [--size WxH] (--output FILE.png|.gif|.mp4 | --out DIR | --html DIR)\n"
-         "                      [--fps N] [--loop N] [--pingpong] [--lang en|zh|LIST] [--quiet]\n"
-         "       skewlab render --story [--step N] [--lang en|zh|LIST] [--size WxH] [--fps N] [--frames N]\n"
-         "                      (--out DIR | --output FILE.png|.gif|.mp4 | --html DIR)\n"
-         "\n"
-         "Renders lesson frames headlessly (OSMesa, no display needed) to PNG, GIF or MP4 (or a lesson handout\n"
-         "page): the world grid, each node's rectangle, its basis arrows and the x/y angle core computed,\n"
-         "a caption and the matrices.\n"
-         "\n"
-         "  --mode P       inheritance policy (default: the scene file's \"policy\", else chain): " + cli::policyNamesJoined(", ") + "\n"
-         "  --compare LIST up to 6 policies in one frame, each panel captioned (e.g. chain,trs): up to 3 side by\n"
-         "                 side, more in a 2x3 grid captioned with each policy's engine, setting and B's\n"
-         "                 x/y angle (default size 1920x1080 then)\n"
-         "  --ghost P      draw each node under policy P as a dashed ghost (e.g. --mode chain --ghost trs)\n"
-         "  --set, --sweep as in `skewlab world`; a sweep writes one frame per step, in order\n"
-         "  --lesson factor-chain  the node's linear part built up I -> Uᵀ -> K·Uᵀ -> S -> Q·S = X -> T·X,\n"
-         "                 each factor grown from the identity; --node (default B) picks the node, --frames N\n"
-         "                 (default 61) the sequence length, --at T (0.." + std::to_string(kFactorChainSteps) + ") one frame at lesson time T\n"
-         "  --story        the story lesson's steps as handouts, one 1920x1080 presenter frame per step\n"
-         "                 (DIR/story_01.png ...); see `skewlab app --help` for the steps. --output F.gif|.mp4:\n"
-         "                 the whole lesson, --frames N per step (default 3 s), or with --step N one loop of\n"
-         "                 that step's motion; --html DIR: the story's handout page (GIF, MP4, HTML: 960x540)\n"
-         "  --size WxH     pixels (default 1280x720); sizes scale, so 3840x2160 is a sharper 1280x720\n"
-         "  --output F     F.png: one frame; F.gif or F.mp4: the whole sequence (any sweep, lesson, compare)\n"
-         "                 as one animation, encoded while the frames render. GIF: one palette, no dithering,\n"
-         "                 loops forever; MP4: H.264 yuv420p (+faststart, odd sizes padded by one pixel)\n"
-         "  --out DIR      frames as DIR/frame_0000.png ...\n"
-         "  --fps N        frames per second of a GIF (" + fpsText(encode::kGifFps) + ") or MP4 (" + fpsText(encode::kMp4Fps) +
-         "), default " + std::to_string(encode::EncodeOptions{}.fps) + "\n"
-         "  --loop N       a GIF plays N times (default 0: forever)\n"
-         "  --pingpong     the sequence plays forward, then back (for sweeps that should swing back)\n"
-         "  --html DIR     with --lesson factor-chain: DIR/index.html, a handout page of the lesson's steps,\n"
-         "                 each with its narration, a picture (PNG) and an animation (GIF); --size default 640x360,\n"
-         "                 --fps default 12, --frames (default 61) shared among the 5 steps\n"
-         "  --lang en|zh   captions in English or Simplified Chinese (default: the locale, LC_ALL /\n"
-         "                 LC_MESSAGES / LANG starting with zh -> Chinese; needs fonts-wqy-microhei);\n"
-         "                 with --html a list (en,zh): one handout page per language\n"
-         "  --quiet        no progress bar\n"
-         "\n"
-         "Files are written to a temp name and renamed, so no truncated file is ever left under the final name.\n";
+std::string joinLines(const std::vector<render::FrameDesc>& panels) {
+  std::string out;
+  for (const render::FrameDesc& f : panels)
+    for (const std::string& line : f.panelLines) out += (out.empty() ? "" : "\n") + line;
+  return out;
 }
 
-namespace {
+/// A source without narration rows: one step per entry of `keyframes` (its last frame the picture,
+/// all of them its animation), or without keyframes one step whose animation is the whole
+/// `sequence`. The words are the frames' own: a step's title is its caption, its narration its
+/// panel lines.
+HandoutPage framesHandout(const Frames& sequence, const std::vector<Frames>& keyframes, const std::string& title,
+                          const std::string& intro, const std::string& tag) {
+  using text::TextId;
+  if (keyframes.empty() && !sequence.empty()) return framesHandout({}, {sequence}, title, intro, tag);
+  HandoutPage page = catalogueHandoutPage(tag);
+  page.title = title;
+  page.intro = intro;
+  for (std::size_t k = 0; k < keyframes.size(); ++k) {
+    const Frames& frames = keyframes[k];
+    HandoutStep step;
+    step.picture = frames.back();
+    step.title = step.picture.empty() ? title : step.picture.front().caption;
+    step.narration = joinLines(step.picture);
+    step.pictureAlt = text::phrase(TextId::handout_frames_picture_alt, std::to_string(k + 1), step.title);
+    step.animationAlt = text::phrase(TextId::handout_frames_animation_alt, std::to_string(k + 1), step.title);
+    if (frames.size() > 1) step.animation = frames;
+    page.steps.push_back(std::move(step));
+  }
+  return page;
+}
 
-encode::EncodeOptions encodeOptions(const RenderOptions& o) {
+// ---- Writing.
+
+encode::EncodeOptions encodeOptions(const RenderRequest& o) {
   encode::EncodeOptions e;
   e.fps = o.fps.value_or(e.fps);
   e.loopCount = o.loop.value_or(e.loopCount);
   return e;
 }
 
-std::unique_ptr<HeadlessRenderer> makeRenderer(const RenderOptions& o) {
+std::unique_ptr<HeadlessRenderer> makeRenderer(const RenderRequest& o) {
   HeadlessOptions options;
   options.quiet = o.quiet;
   HeadlessRendererResult created = HeadlessRenderer::create(options);
@@ -241,7 +357,7 @@ std::unique_ptr<HeadlessRenderer> makeRenderer(const RenderOptions& o) {
 // The catalogue language of a --lang tag (parsing accepts only tags the catalogue holds).
 text::Language languageFor(const std::string& tag) { return text::parseLanguageName(tag).value_or(text::Language::en); }
 
-int writeLessonHandout(const std::vector<HandoutPage>& pages, const RenderOptions& o) {
+int writeHandoutPages(const std::vector<HandoutPage>& pages, const RenderRequest& o) {
   HandoutOptions options;
   options.width = o.width;
   options.height = o.height;
@@ -253,134 +369,16 @@ int writeLessonHandout(const std::vector<HandoutPage>& pages, const RenderOption
   return cli::kExitOk;
 }
 
-}  // namespace
+// Frame i of a sequence played forward then back (ends not doubled): 0 1 2 3 2 1.
+int pingpongIndex(int i, int count) { return i < count ? i : 2 * (count - 1) - i; }
 
-int runRenderCommand(std::vector<std::string> args) {
-  RenderOptions o;
-  cli::ArgCursor cursor(std::move(args));
-  while (!cursor.done()) {
-    if (cursor.flag("-h") || cursor.flag("--help")) {
-      std::cout << renderHelp();
-      return cli::kExitOk;
-    }
-    if (auto v = cursor.option("--scene")) o.sceneSpec = *v;
-    else if (auto m = cursor.option("--mode")) o.mode = cli::checkPolicy(*m);
-    else if (auto c = cursor.option("--compare")) {
-      o.compare.clear();
-      for (auto name : cli::split(*c, ',')) o.compare.push_back(cli::checkPolicy(cli::trim(name)));
-      if (o.compare.size() > kMaxComparePanels)
-        throw UsageError("--compare takes at most " + std::to_string(kMaxComparePanels) + " policies, got " +
-                         std::to_string(o.compare.size()));
-    } else if (auto g = cursor.option("--ghost")) o.ghost = cli::checkPolicy(*g);
-    else if (auto s = cursor.option("--set")) o.sets.push_back(*s);
-    else if (auto w = cursor.option("--sweep")) o.sweep = *w;
-    else if (auto l = cursor.option("--lesson")) {
-      if (*l != "factor-chain") throw UsageError("unknown lesson \"" + *l + "\" (expected factor-chain)");
-      o.lesson = *l;
-    } else if (auto n = cursor.option("--node")) o.lessonNode = *n;
-    else if (auto f = cursor.option("--frames")) o.lessonFrames = static_cast<int>(cli::parseInteger(*f, "--frames", 1, 100000));
-    else if (auto t = cursor.option("--at")) {
-      o.lessonAt = cli::parseNumber(*t, "--at");
-      if (*o.lessonAt < 0 || *o.lessonAt > kFactorChainSteps) throw UsageError("--at takes a lesson time from 0 to " + std::to_string(kFactorChainSteps));
-    } else if (auto z = cursor.option("--size")) {
-      const cli::ImageSize size = cli::parseImageSize(*z, "--size");
-      o.width = size.width;
-      o.height = size.height;
-      o.sizeGiven = true;
-    } else if (auto d = cursor.option("--out")) o.outDir = *d;
-    else if (auto p = cursor.option("--output")) o.output = *p;
-    else if (auto h = cursor.option("--html")) o.html = *h;
-    else if (auto lang = cursor.option("--lang")) {
-      if (std::string error = parseLanguageTags(*lang, o.languages); !error.empty()) throw UsageError(error);
-    } else if (auto fps = cursor.option("--fps")) o.fps = static_cast<int>(cli::parseInteger(*fps, "--fps", encode::kAnyFps.min, encode::kAnyFps.max));
-    else if (auto loop = cursor.option("--loop")) o.loop = static_cast<int>(cli::parseInteger(*loop, "--loop", 0, 65535));
-    else if (cursor.flag("--pingpong")) o.pingpong = true;
-    else if (cursor.flag("--quiet")) o.quiet = true;
-    else throw UsageError("unknown argument \"" + cursor.peek() + "\"");
-  }
-  if ((o.output ? 1 : 0) + (o.outDir ? 1 : 0) + (o.html ? 1 : 0) > 1)
-    throw UsageError("give one of --output FILE, --out DIR or --html DIR");
-  if (!o.output && !o.outDir && !o.html)
-    throw UsageError("say where to write: --output FILE.png|.gif|.mp4, --out DIR or --html DIR");
-  std::optional<encode::SequenceFormat> animated;
-  if (o.output) {
-    animated = encode::formatForPath(*o.output);
-    std::string ext = std::filesystem::path(*o.output).extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (!animated && ext != ".png")
-      throw UsageError("--output \"" + *o.output + "\": expected a .png, .gif or .mp4 file name");
-  }
-  if (o.html && !o.lesson) throw UsageError("--html writes a lesson's handout: add --lesson factor-chain");
-  if (o.html && o.lessonAt) throw UsageError("--html and --at cannot be combined (the handout shows every step)");
-  if ((o.fps || o.loop) && !animated && !o.html) throw UsageError("--fps and --loop belong to --output FILE.gif or FILE.mp4 (or --html)");
-  if (o.loop && animated == encode::SequenceFormat::mp4) throw UsageError("--loop: an MP4 has no loop count (players loop it)");
-  if (o.fps && (animated || o.html))  // a handout's animations are GIFs
-    if (std::string why = encode::fpsProblem(animated.value_or(encode::SequenceFormat::gif), *o.fps); !why.empty()) throw UsageError(why);
-  if (o.pingpong && o.html) throw UsageError("--pingpong and --html cannot be combined");
-  if (o.lesson && o.sweep) throw UsageError("--lesson and --sweep cannot be combined");
-  if (o.lesson && !o.compare.empty()) throw UsageError("--lesson and --compare cannot be combined");
-  if (!o.lesson && (o.lessonAt || o.lessonNode != "B")) throw UsageError("--at and --node belong to --lesson factor-chain");
-
-  if (o.html && !o.sizeGiven) o.width = 640, o.height = 360;
-  if (o.languages.size() > 1 && !o.html) throw UsageError("--lang takes one language for frames (a list only with --html)");
-  resolveFrameLanguages(o.languages);
-  text::setLanguage(languageFor(o.languages.front()));  // captions are built below
-
-  if (!o.sizeGiven && o.compare.size() > static_cast<std::size_t>(render::kPanelsInOneRow)) {
-    o.width = 1920;
-    o.height = 1080;
-  }
-  Scene scene = cli::resolveScene(o.sceneSpec);
-  for (const auto& s : o.sets) cli::applySet(scene, s);
-  const std::string mode = cli::effectiveMode(o.mode, scene);
-  std::optional<cli::SweepSpec> sweep;
-  if (o.sweep) sweep = cli::parseSweep(*o.sweep, scene);
-
-  std::vector<std::vector<render::FrameDesc>> frames;
-  if (o.lesson) {
-    const auto node = scene.hierarchy.find(o.lessonNode);
-    if (!node) throw UsageError("--node: no node \"" + o.lessonNode + "\" in scene " + scene.name);
-    const WorldMatrices<float> world = cli::makeScenePolicy(scene, mode)->evaluate(scene.hierarchy);
-    const AffineDecomposition<float> d = affineDecompose(world.world[*node]);
-    if (d.status == DecomposeStatus::not_finite)
-      throw cli::InputError("node " + o.lessonNode + "'s world matrix is not finite; nothing to decompose");
-    if (o.html) {
-      // One page per language, each built with the catalogue switched to it.
-      std::vector<HandoutPage> pages;
-      for (const std::string& tag : o.languages) {
-        text::setLanguage(languageFor(tag));
-        pages.push_back(factorChainHandout(scene, *node, d, o));
-        pages.back().language = tag;
-      }
-      return writeLessonHandout(pages, o);
-    }
-    if (o.lessonAt) {
-      frames.push_back({lessonPanel(scene, *node, d, mode, static_cast<float>(*o.lessonAt))});
-    } else {
-      for (int i = 0; i < o.lessonFrames; ++i) {
-        const float time = o.lessonFrames == 1 ? 0.0f : float(kFactorChainSteps) * float(i) / float(o.lessonFrames - 1);
-        frames.push_back({lessonPanel(scene, *node, d, mode, time)});
-      }
-    }
-  } else {
-    std::vector<PanelPolicy> panels;
-    for (const auto& name : o.compare.empty() ? std::vector<std::string>{mode} : o.compare)
-      panels.push_back({name, cli::makeScenePolicy(scene, name), o.ghost ? cli::makeScenePolicy(scene, *o.ghost) : nullptr});
-    const int steps = sweep ? sweep->steps : 1;
-    for (int step = 0; step < steps; ++step) {
-      std::string parameter;
-      if (sweep) {
-        cli::setParameter(scene, sweep->parameter, {sweep->valueAt(step)});
-        parameter = parameterCaption(*sweep, sweep->valueAt(step));
-      }
-      frames.push_back(scenePanels(scene, panels, o, parameter));
-    }
-  }
-  if (frames.size() > 1) shareFraming(frames);
+int writeFrames(Frames frames, const RenderRequest& o, std::size_t framingFrames) {
+  shareFraming(frames);
+  frames.resize(frames.size() - framingFrames);
+  const std::optional<encode::SequenceFormat> animated = animatedFormat(o);
   if (frames.size() > 1 && o.output && !animated)
     throw UsageError(std::to_string(frames.size()) + " frames: use --out DIR or --output FILE.gif / FILE.mp4 instead of --output FILE.png");
   if (o.pingpong && frames.size() < 2) throw UsageError("--pingpong needs a sequence (a --sweep or a lesson)");
-
   const int count = static_cast<int>(frames.size());
   const int played = o.pingpong ? 2 * count - 2 : count;
   const FrameSource source = [&](int i) { return frames[static_cast<std::size_t>(o.pingpong ? pingpongIndex(i, count) : i)]; };
@@ -395,6 +393,146 @@ int runRenderCommand(std::vector<std::string> args) {
     else std::cout << result.framesWritten << " frames in " << *o.outDir << "\n";
   }
   return cli::kExitOk;
+}
+
+/// A lesson's handout page in the catalogue's current language.
+HandoutPage lessonHandout(LessonSource& s, const RenderRequest& o, const std::string& tag) {
+  if (s.lesson->narration != nullptr) {
+    HandoutPage page = narratedHandout(s, o, tag);
+    shareHandoutFraming(page);
+    return page;
+  }
+  // One step per integer lesson time (the polar lesson's iterates), its animation the time before.
+  std::vector<Frames> keyframes;
+  const int count = static_cast<int>(s.duration + 0.5f);
+  for (int k = (count == 0 ? 0 : 1); k <= count; ++k) {
+    Frames frames;
+    if (k > 0) frames.push_back(s.frameAt(float(k - 1)));
+    frames.push_back(s.frameAt(float(k)));
+    keyframes.push_back(std::move(frames));
+  }
+  const std::string title = text::phrase(text::TextId::handout_frames_title, text::tr(s.lesson->title), s.workspace.scene.name,
+                                         s.workspace.policy);
+  HandoutPage page = framesHandout({}, keyframes, title, text::tr(s.lesson->help), tag);
+  shareHandoutFraming(page);
+  return page;
+}
+
+int renderLesson(Scene scene, const RenderRequest& o) {
+  if (o.html) {
+    std::vector<HandoutPage> pages;
+    for (const std::string& tag : o.languages) {  // one page per language, each built in it
+      text::setLanguage(languageFor(tag));
+      LessonSource s = openLessonSource(scene, o);
+      pages.push_back(lessonHandout(s, o, tag));
+      pages.back().language = tag;
+    }
+    return writeHandoutPages(pages, o);
+  }
+  LessonSource s = openLessonSource(std::move(scene), o);
+  Frames frames = lessonFrames(s, o);
+  const std::size_t framing = !o.at && frames.size() > 1 && s.lesson->motion.describeFrame == nullptr &&
+                                      !s.framingAt().empty()
+                                  ? 1
+                                  : 0;
+  return writeFrames(std::move(frames), o, framing);
+}
+
+int renderScene(const Scene& scene, const RenderRequest& o) {
+  if (o.html) {
+    std::vector<HandoutPage> pages;
+    for (const std::string& tag : o.languages) {
+      text::setLanguage(languageFor(tag));
+      const Frames frames = sceneFrames(scene, o);
+      const std::string mode = cli::effectiveMode(o.mode, scene);
+      HandoutPage page = framesHandout(frames, {}, text::phrase(text::TextId::handout_frames_title, text::tr(text::TextId::lesson_scene_title),
+                                                                scene.name, mode),
+                                       text::tr(text::TextId::lesson_scene_help), tag);
+      shareHandoutFraming(page);
+      page.language = tag;
+      pages.push_back(std::move(page));
+    }
+    return writeHandoutPages(pages, o);
+  }
+  return writeFrames(sceneFrames(scene, o), o, 0);
+}
+
+}  // namespace
+
+namespace {
+std::string fpsText(encode::FpsRange r) { return std::to_string(r.min) + "-" + std::to_string(r.max); }
+}  // namespace
+
+std::string renderHelp(std::span<const HostedLessonFrames> hosted) {
+  std::string hostedIds;
+  for (const HostedLessonFrames& h : hosted) hostedIds += (hostedIds.empty() ? "" : ", ") + std::string(h.lessonId);
+  return "usage: skewlab render [--scene abc|PATH] [--mode POLICY] [--compare P1,P2,...] [--ghost POLICY]\n"
+         "                      [--set NODE.FIELD=VALUE ...] [--sweep NODE.FIELD.C=FROM:TO:STEPS]\n"
+         "                      [--lesson ID [--node NAME] [--frames N | --at T] [--step N]] [--story]\n"
+         "                      [--size WxH] (--output FILE.png|.gif|.mp4 | --out DIR | --html DIR)\n"
+         "                      [--fps N] [--loop N] [--pingpong] [--lang en|zh|LIST] [--quiet]\n"
+         "\n"
+         "Renders frames headlessly (OSMesa, no display needed) to PNG, GIF or MP4, or a handout page:\n"
+         "the world grid, each node's rectangle, its basis arrows and the x/y angle core computed, a\n"
+         "caption and the matrices. The frames come from one source: the scene, a --sweep of it, or a\n"
+         "lesson (--lesson ID); every output works for every source.\n"
+         "\n"
+         "  --mode P       inheritance policy (default: the scene file's \"policy\", else chain): " + cli::policyNamesJoined(", ") + "\n"
+         "  --compare LIST up to 6 policies in one frame, each panel captioned (e.g. chain,trs): up to 3 side by\n"
+         "                 side, more in a 2x3 grid captioned with each policy's engine, setting and B's\n"
+         "                 x/y angle (default size 1920x1080 then)\n"
+         "  --ghost P      draw each node under policy P as a dashed ghost (e.g. --mode chain --ghost trs)\n"
+         "  --set, --sweep as in `skewlab world`; a sweep writes one frame per step, in order\n"
+         "  --lesson ID    a lesson of the app (" + lessons::lessonIdsJoined(", ") + ") on the scene under --mode,\n"
+         "                 showing --node (default B): --frames N (default 61) spread over one pass of its\n"
+         "                 motion (the factor chain: I -> Uᵀ -> K·Uᵀ -> S -> Q·S = X -> T·X, lesson time 0..5;\n"
+         "                 polar: its iterates), or --at T one frame at lesson time T; a lesson that does not\n"
+         "                 move is one frame\n"
+         "  --lesson story (or --story)  drawn by the app's presenter mode: one 1920x1080 frame per step\n"
+         "                 (DIR/story_01.png ...), --step N one step; --output F.gif|.mp4: the whole lesson,\n"
+         "                 --frames N per step (default 3 s), or with --step N one loop of that step's motion;\n"
+         "                 --html DIR: its handout page (GIF, MP4, HTML: 960x540)" +
+         (hostedIds.empty() ? std::string() : " [drawn by the app: " + hostedIds + "]") + "\n"
+         "  --size WxH     pixels (default 1280x720); sizes scale, so 3840x2160 is a sharper 1280x720\n"
+         "  --output F     F.png: one frame; F.gif or F.mp4: the whole sequence (any sweep, lesson, compare)\n"
+         "                 as one animation, encoded while the frames render. GIF: one palette, no dithering,\n"
+         "                 loops forever; MP4: H.264 yuv420p (+faststart, odd sizes padded by one pixel)\n"
+         "  --out DIR      frames as DIR/frame_0000.png ...\n"
+         "  --fps N        frames per second of a GIF (" + fpsText(encode::kGifFps) + ") or MP4 (" + fpsText(encode::kMp4Fps) +
+         "), default " + std::to_string(encode::EncodeOptions{}.fps) + "\n"
+         "  --loop N       a GIF plays N times (default 0: forever)\n"
+         "  --pingpong     the sequence plays forward, then back (for sweeps that should swing back)\n"
+         "  --html DIR     DIR/index.html, a handout page: a lesson's steps, each with its narration, a\n"
+         "                 picture (PNG) and an animation (GIF); the factor chain's in words of its own, other\n"
+         "                 lessons and scenes in their frames' captions and lines; --size default 640x360,\n"
+         "                 --fps default 12, --frames (default 61) shared among the steps\n"
+         "  --lang en|zh   captions in English or Simplified Chinese (default: the locale, LC_ALL /\n"
+         "                 LC_MESSAGES / LANG starting with zh -> Chinese; needs fonts-wqy-microhei);\n"
+         "                 with --html a list (en,zh): one handout page per language\n"
+         "  --quiet        no progress bar\n"
+         "\n"
+         "Files are written to a temp name and renamed, so no truncated file is ever left under the final name.\n";
+}
+
+int runRenderCommand(std::vector<std::string> args, std::span<const HostedLessonFrames> hosted) {
+  for (const std::string& a : args)
+    if (a == "-h" || a == "--help") {
+      std::cout << renderHelp(hosted);
+      return cli::kExitOk;
+    }
+  RenderRequest o = parse(std::move(args));
+  validateOutput(o);
+  const HostedLessonFrames* host = hostedFor(o, hosted);
+  if (host != nullptr) validateHosted(o, *host);
+  else validateDrawn(o);
+  resolveFrameLanguages(o.languages);
+  text::setLanguage(languageFor(o.languages.front()));  // captions are built below
+  if (host != nullptr) return host->run(o);
+
+  Scene scene = cli::resolveScene(o.sceneSpec);
+  for (const auto& s : o.sets) cli::applySet(scene, s);
+  if (o.lesson) return renderLesson(std::move(scene), o);
+  return renderScene(scene, o);
 }
 
 }  // namespace skewlab::headless

@@ -135,6 +135,17 @@ std::vector<render::FrameDesc> chainFrame(const Workspace& w, float t) { return 
 
 std::unique_ptr<LessonState> makeChainState() { return std::make_unique<FactorChainState>(); }
 
+// Step s of the handout: the chain once transition s is complete, and the transition growing.
+const std::array<NarrationStep, kFactorChainSteps> kNarrationSteps{{
+    {TextId::handout_factor_chain_step1_title, TextId::handout_factor_chain_step1_text, kFactorChainFormulas[1]},
+    {TextId::handout_factor_chain_step2_title, TextId::handout_factor_chain_step2_text, kFactorChainFormulas[2]},
+    {TextId::handout_factor_chain_step3_title, TextId::handout_factor_chain_step3_text, kFactorChainFormulas[3]},
+    {TextId::handout_factor_chain_step4_title, TextId::handout_factor_chain_step4_text, kFactorChainFormulas[4]},
+    {TextId::handout_factor_chain_step5_title, TextId::handout_factor_chain_step5_text, kFactorChainFormulas[5]},
+}};
+const LessonNarration kNarration{TextId::handout_factor_chain_title, TextId::handout_factor_chain_intro,
+                                 TextId::handout_picture_alt, TextId::handout_animation_alt, kNarrationSteps};
+
 }  // namespace
 
 extern const LessonModel kFactorChainLesson;
@@ -147,6 +158,7 @@ const LessonModel kFactorChainLesson{"factor-chain",
                                      stepFactorChain,
                                      playPauseChain,
                                      advanceChain,
-                                     {chainDuration, seekChain, chainFrame}};
+                                     {chainDuration, seekChain, chainFrame, false},
+                                     &kNarration};
 
 }  // namespace skewlab::lessons

@@ -34,6 +34,26 @@ struct LessonMotion {
   void (*seek)(Workspace&, float t) = nullptr;
   /// The headless frame at lesson time t, when it differs from describeView's (null: describeView).
   std::vector<render::FrameDesc> (*describeFrame)(const Workspace&, float t) = nullptr;
+  /// Lesson time moves in whole steps (the polar iterates): a sequence is one frame per step.
+  bool discrete = false;
+};
+
+/// One step of a lesson's narration: the handout's heading and paragraph for it (catalogue rows),
+/// and the notation its alt texts name (the factor chain's formula).
+struct NarrationStep {
+  text::TextId title;
+  text::TextId text;
+  std::string_view term;
+};
+
+/// A lesson's narration rows, for `skewlab render --lesson ID --html`: step s of n pictures the
+/// lesson at time duration * s / n and animates the time before it.
+struct LessonNarration {
+  text::TextId title;         // %s: the node's name
+  text::TextId intro;         // %1$s: the node's name, %2$s: the policy
+  text::TextId pictureAlt;    // %1$s: step number, %2$s: node, %3$s: term
+  text::TextId animationAlt;  // the same arguments
+  std::span<const NarrationStep> steps;
 };
 
 struct LessonModel {
@@ -52,6 +72,8 @@ struct LessonModel {
   /// Time-driven lessons: advance by dt seconds every frame, whichever lesson is open. May be null.
   void (*advance)(Workspace&, float dtSeconds);
   LessonMotion motion;
+  /// Its handout's words (null: the handout is built from the frames' own captions and lines).
+  const LessonNarration* narration;
 };
 
 /// Every lesson, in tab order. The first is the start-up lesson (the plain scene view).

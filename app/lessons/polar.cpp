@@ -76,6 +76,6 @@ std::unique_ptr<LessonState> makePolarState() { return std::make_unique<PolarSta
 extern const LessonModel kPolarLesson;
 const LessonModel kPolarLesson{"polar",     TextId::lesson_polar_title, TextId::lesson_polar_help, makePolarState, evaluatePolar,
                                polarView,   stepIterate,                nullptr,                   nullptr,
-                               {polarDuration, seekPolar, nullptr}};
+                               {polarDuration, seekPolar, nullptr, true}, nullptr};
 
 }  // namespace skewlab::lessons

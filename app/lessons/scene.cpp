@@ -49,6 +49,6 @@ LessonView describeSceneView(const Workspace& w) {
 
 extern const LessonModel kSceneLesson;
 const LessonModel kSceneLesson{"scene", text::TextId::lesson_scene_title, text::TextId::lesson_scene_help, nullptr, nullptr,
-                               describeSceneView, nullptr, nullptr, nullptr, {}};
+                               describeSceneView, nullptr, nullptr, nullptr, {}, nullptr};
 
 }  // namespace skewlab::lessons

@@ -65,6 +65,6 @@ std::unique_ptr<LessonState> makeSnuggleState() { return std::make_unique<Snuggl
 extern const LessonModel kSnuggleLesson;
 const LessonModel kSnuggleLesson{"snuggle",   TextId::lesson_snuggle_title, TextId::lesson_snuggle_help, makeSnuggleState,
                                  evaluateSnuggle, snuggleView,              nullptr,                     nullptr,
-                                 nullptr,     {}};
+                                 nullptr,     {},  nullptr};
 
 }  // namespace skewlab::lessons

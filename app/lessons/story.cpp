@@ -348,6 +348,6 @@ std::unique_ptr<LessonState> makeStoryState() { return std::make_unique<StorySta
 // Its headless frames are presenter mode's, drawn by the app's host (app/gui/story_frames.cpp).
 extern const LessonModel kStoryLesson;
 const LessonModel kStoryLesson{"story",   TextId::lesson_story_title, TextId::lesson_story_help, makeStoryState, nullptr,
-                               storyView, goToStoryStep,              pauseStory,                advanceStoryLesson, {}};
+                               storyView, goToStoryStep,              pauseStory,                advanceStoryLesson, {}, nullptr};
 
 }  // namespace skewlab::lessons

@@ -1,12 +1,16 @@
 // `skewlab render` from the outside: what it writes, and one-line errors for bad requests.
 #include <doctest/doctest.h>
 
+#include "lessons/lesson.hpp"
 #include "run_process.hpp"
+
+#include <skewlab/scene.hpp>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <utility>
 #include <vector>
@@ -69,9 +73,11 @@ TEST_CASE("render: bad requests are one line and a non-zero exit, and write noth
       {"render --sweep B.rotation.z=0:90:3 --fps 0 --output " + (dir / "x.gif").string(), 2, "--fps"},
       {"render --sweep B.rotation.z=0:90:3 --fps 60 --output " + (dir / "x.gif").string(), 2, "a GIF takes 1 to 50"},
       {"render --sweep B.rotation.z=0:90:3 --loop 2 --output " + (dir / "x.mp4").string(), 2, "an MP4 has no loop count"},
-      {"render --sweep B.rotation.z=0:90:3 --fps 20 --out " + (dir / "d").string(), 2, "belong to --output FILE.gif or FILE.mp4"},
+      {"render --sweep B.rotation.z=0:90:3 --fps 20 --out " + (dir / "d").string(), 2, "--fps belongs to --output FILE.gif or FILE.mp4"},
       {"render --pingpong" + out, 2, "--pingpong needs a sequence"},
-      {"render --html " + (dir / "h").string(), 2, "add --lesson factor-chain"},
+      {"render --frames 3" + out, 2, "--frames belongs to --lesson ID"},
+      {"render --step 2" + out, 2, "--step N belongs to a lesson drawn by the app"},
+      {"render --lesson polar --at 99" + out, 2, "--at takes a lesson time from 0 to"},
       {"render --lesson factor-chain --lang fr --html " + (dir / "h").string(), 2, "no \"fr\" in the catalogue"},
       {"render --lang en,zh" + out, 2, "--lang takes one language for frames"},
       {"render --lesson factor-chain --at 2 --html " + (dir / "h").string(), 2, "--html and --at cannot be combined"},
@@ -185,5 +191,55 @@ TEST_CASE("render --story writes one 1920x1080 PNG per step, or one step with --
   CHECK_FALSE(std::filesystem::exists(dir / "x.gif"));
   CHECK_FALSE(std::filesystem::exists(dir / "x"));
   CHECK_FALSE(std::filesystem::exists(dir / "y"));
+  std::filesystem::remove_all(dir);
+}
+
+namespace {
+// A PNG's IHDR holds width and height (big-endian) at bytes 16..23.
+std::pair<int, int> pngSize(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  unsigned char b[24] = {};
+  in.read(reinterpret_cast<char*>(b), sizeof b);
+  const auto word = [&](int at) { return (b[at] << 24) | (b[at + 1] << 16) | (b[at + 2] << 8) | b[at + 3]; };
+  return {word(16), word(20)};
+}
+}  // namespace
+
+// The registry is the list: a lesson added to it is rendered here without this test naming it.
+TEST_CASE("render --lesson ID: every lesson of the registry renders a PNG, a sequence over its motion, and a handout") {
+  const auto dir = scratch("every-lesson");
+  for (const skewlab::lessons::LessonModel* lesson : skewlab::lessons::allLessons()) {
+    const std::string id(lesson->id);
+    CAPTURE(id);
+    const bool hosted = id == "story";  // drawn by the app's presenter mode: one PNG per step
+    const auto png = dir / (id + ".png");
+    const auto r = runSkewlab("render --lesson " + id + (hosted ? " --step 1" : " --at 0") + " --size 320x180 --quiet --output " + png.string());
+    REQUIRE_MESSAGE(r.exitCode == 0, r.err);
+    CHECK(pngSize(png) == std::pair{320, 180});
+    if (hosted) continue;  // its sequences and handout: animation_tests.cpp, handout_browser_test.cpp
+    // A lesson that moves spreads --frames over one pass of its motion; a still lesson is one frame.
+    skewlab::lessons::Workspace w;
+    skewlab::lessons::initWorkspace(w, *skewlab::makePreset("abc"));
+    skewlab::lessons::evaluate(w);
+    const bool moves = skewlab::lessons::lessonDuration(*lesson, w) > 0.0f;
+    const auto seq = dir / (id + "-frames");
+    const auto s = runSkewlab("render --lesson " + id + " --frames 3 --size 160x90 --quiet --out " + seq.string());
+    REQUIRE_MESSAGE(s.exitCode == 0, s.err);
+    CHECK(std::filesystem::exists(seq / "frame_0000.png"));
+    CHECK(std::filesystem::exists(seq / "frame_0002.png") == moves);
+    CHECK_FALSE(std::filesystem::exists(seq / "frame_0003.png"));
+    const auto html = dir / (id + "-handout");
+    const auto h = runSkewlab("render --lesson " + id + " --frames 4 --size 160x90 --quiet --html " + html.string());
+    REQUIRE_MESSAGE(h.exitCode == 0, h.err);
+    CHECK(std::filesystem::exists(html / "index.html"));
+    CHECK(std::filesystem::exists(html / "en" / "step-1.png"));
+  }
+  // The scene itself (no --lesson) has a handout too: one step, its caption and matrix lines as words.
+  const auto scene = runSkewlab("render --scene abc --mode chain --size 160x90 --quiet --lang en --html " + (dir / "scene").string());
+  REQUIRE_MESSAGE(scene.exitCode == 0, scene.err);
+  std::ifstream page(dir / "scene" / "index.html");
+  const std::string text((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  CHECK(text.find("abc") != std::string::npos);
+  CHECK(text.find("126.0") != std::string::npos);  // B's angle under chain, as describeScene's line prints it
   std::filesystem::remove_all(dir);
 }
