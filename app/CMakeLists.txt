@@ -1,6 +1,6 @@
 # The skewlab executable. Layers, each using only core and the layers listed before it:
-#   cli/      argument plumbing, size parsing, exit codes; the core-only subcommands (world,
-#             decompose)                                                   -> skewlab_cli
+#   cli/      argument plumbing (the CLI11 parser layer), size parsing, exit codes; the core-only
+#             subcommands (world, policies, decompose)                     -> skewlab_cli
 #   text/     the catalogue of visible strings (standard library only)     -> skewlab_text
 #   render/   OpenGL 3.3 drawing and the ImGui text overlay, no window system (uses text)
 #                                                                          -> skewlab_render
@@ -11,9 +11,10 @@
 # commands.cpp (the subcommand table) and main.cpp are the executable itself: commands.cpp is the
 # composition root, the one file that sees every layer, so it lives here and in no library.
 file(GLOB SKEWLAB_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+find_package(CLI11 CONFIG REQUIRED)  # header-only (libcli11-dev)
 add_library(skewlab_cli STATIC ${SKEWLAB_CLI_SOURCES})
 target_include_directories(skewlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(skewlab_cli PUBLIC skewlab::core nlohmann_json::nlohmann_json)
+target_link_libraries(skewlab_cli PUBLIC skewlab::core nlohmann_json::nlohmann_json CLI11::CLI11)
 skewlab_warnings(skewlab_cli)
 
 add_subdirectory(text)
