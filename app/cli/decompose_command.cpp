@@ -1,6 +1,7 @@
 #include "cli/decompose_command.hpp"
 
 #include "cli/args.hpp"
+#include "cli/parser.hpp"
 #include "cli/matrix_text.hpp"
 #include "cli/report.hpp"
 
@@ -128,68 +129,58 @@ template <class Scalar> int decompose(const DecomposeOptions& o, const ParsedMat
 
 }  // namespace
 
-std::string decomposeHelp() {
-  return "usage: skewlab decompose \"m00 m01 m02 m03; m10 m11 m12 m13; m20 m21 m22 m23; m30 m31 m32 m33\"\n"
-         "                         [--row-vector] [--polar quaternion|scaled|newton]\n"
-         "                         [--spectral direct|jacobi|qr]\n"
-         "                         [--reference identity|w,x,y,z] [--double] [--json]\n"
-         "\n"
-         "Decomposes an affine matrix as M = T F R U K Uᵀ and prints each factor:\n"
-         "  T translation; X = Q S polar decomposition of the linear part; Q = F R with f = ±1 and R a\n"
-         "  rotation; S = U K Uᵀ spectral decomposition of the stretch; snuggle picks the (U, K) of the 24\n"
-         "  equivalent ones whose U is closest to the reference. Also prints the shear-free rebuild T R (fK).\n"
-         "\n"
-         "  MATRIX        rows in reading order separated by ';', column-vector convention: translation in\n"
-         "                the last column, last row 0 0 0 1. Three rows of three give a 3x3 linear part.\n"
-         "  --row-vector  read the text's convention instead (translation in the last row) and transpose\n"
-         "  --polar M     quaternion (Horn's 4x4 eigenvector, no iteration; default), scaled (Higham's\n"
-         "                scaled Newton) or newton (the text's averaging, cap 20)\n"
-         "  --spectral M  direct (closed-form eigenvalues and cross-product eigenvectors; default),\n"
-         "                jacobi (cyclic Jacobi) or qr (the text's QR iteration)\n"
-         "  --reference R snuggle towards identity (default) or the rotation quaternion w,x,y,z\n"
-         "  --double      compute in double precision (default float)\n"
-         "  --json        machine-readable output, full precision\n"
-         "  -h, --help    this text\n"
-         "\n"
-         "A singular matrix prints its factors with status \"singular\"; a malformed one exits 2.\n";
-}
-
 int runDecomposeCommand(std::vector<std::string> args) {
   DecomposeOptions o;
-  ArgCursor cursor(std::move(args));
-  while (!cursor.done()) {
-    if (cursor.flag("-h") || cursor.flag("--help")) {
-      std::cout << decomposeHelp();
-      return kExitOk;
-    }
-    if (cursor.flag("--row-vector")) o.rowVector = true;
-    else if (cursor.flag("--double")) o.useDouble = true;
-    else if (cursor.flag("--json")) o.json = true;
-    else if (auto p = cursor.option("--polar")) {
-      const auto m = parsePolarMethod(*p);
-      if (!m) throw UsageError("unknown --polar \"" + *p + "\" (expected quaternion|scaled|newton)");
-      o.affine.polar.method = *m;
-    } else if (auto s = cursor.option("--spectral")) {
-      const auto m = parseSpectralMethod(*s);
-      if (!m) throw UsageError("unknown --spectral \"" + *s + "\" (expected direct|jacobi|qr)");
-      o.affine.spectral.method = *m;
-    } else if (auto r = cursor.option("--reference")) {
-      if (*r != "identity") {
-        const auto q = parseNumberList(*r, "--reference");
+  Parser parser("skewlab decompose",
+                "Decomposes an affine matrix as M = T F R U K Uᵀ and prints each factor:\n"
+                "  T translation; X = Q S polar decomposition of the linear part; Q = F R with f = ±1 and R a\n"
+                "  rotation; S = U K Uᵀ spectral decomposition of the stretch; snuggle picks the (U, K) of the 24\n"
+                "  equivalent ones whose U is closest to the reference. Also prints the shear-free rebuild T R (fK).\n"
+                "e.g. skewlab decompose \"2 0 0 1; 0 3 0 2; 0 0 4 3; 0 0 0 1\"",
+                "A singular matrix prints its factors with status \"singular\"; a malformed one exits 2.");
+  parser.addPositional("MATRIX", o.matrixText,
+                       "rows in reading order separated by ';', column-vector convention: translation in\n"
+                       "the last column, last row 0 0 0 1. Three rows of three give a 3x3 linear part.",
+                       "more than one matrix given (quote the matrix as one argument)");
+  parser.addFlag("--row-vector", o.rowVector, "read the text's convention instead (translation in the last row) and transpose");
+  parser.addValue(
+      "--polar",
+      [&o](const std::string& v) {
+        const auto m = parsePolarMethod(v);
+        if (!m) throw UsageError("unknown --polar \"" + v + "\" (expected quaternion|scaled|newton)");
+        o.affine.polar.method = *m;
+      },
+      "quaternion (Horn's 4x4 eigenvector, no iteration; default), scaled (Higham's\n"
+      "scaled Newton) or newton (the text's averaging, cap 20)",
+      "M");
+  parser.addValue(
+      "--spectral",
+      [&o](const std::string& v) {
+        const auto m = parseSpectralMethod(v);
+        if (!m) throw UsageError("unknown --spectral \"" + v + "\" (expected direct|jacobi|qr)");
+        o.affine.spectral.method = *m;
+      },
+      "direct (closed-form eigenvalues and cross-product eigenvectors; default),\n"
+      "jacobi (cyclic Jacobi) or qr (the text's QR iteration)",
+      "M");
+  parser.addValue(
+      "--reference",
+      [&o](const std::string& v) {
+        if (v == "identity") {
+          o.affine.snuggleReference.reset();
+          return;
+        }
+        const auto q = parseNumberList(v, "--reference");
         if (q.size() != 4) throw UsageError("--reference takes identity or 4 numbers w,x,y,z");
         const Quat<double> quat(q[0], q[1], q[2], q[3]);
         const double n = glm::length(quat);
         if (!(n > 1e-12)) throw UsageError("--reference quaternion has zero length");
         o.affine.snuggleReference = glm::mat3_cast(quat / n);
-      }
-    } else if (cursor.peek().size() > 1 && cursor.peek()[0] == '-' && !std::isdigit(static_cast<unsigned char>(cursor.peek()[1])) &&
-               cursor.peek()[1] != '.') {
-      throw UsageError("unknown argument \"" + cursor.peek() + "\"");
-    } else {
-      if (o.matrixText) throw UsageError("more than one matrix given (quote the matrix as one argument)");
-      o.matrixText = cursor.take();
-    }
-  }
+      },
+      "snuggle towards identity (default) or the rotation quaternion w,x,y,z", "R");
+  parser.addFlag("--double", o.useDouble, "compute in double precision (default float)");
+  parser.addFlag("--json", o.json, "machine-readable output, full precision");
+  if (!parser.parse(std::move(args))) return kExitOk;
   if (!o.matrixText) throw UsageError("no matrix given");
   const ParsedMatrix parsed = parseMatrixText(*o.matrixText, o.rowVector);
   return o.useDouble ? decompose<double>(o, parsed) : decompose<float>(o, parsed);

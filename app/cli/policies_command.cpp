@@ -4,6 +4,7 @@
 #include "cli/policies_command.hpp"
 
 #include "cli/args.hpp"
+#include "cli/parser.hpp"
 #include "cli/report.hpp"
 #include "cli/scene_options.hpp"
 
@@ -108,43 +109,24 @@ std::string epsText(double v) { return std::isfinite(v) ? fixed(v, 1) : std::str
 
 }  // namespace
 
-std::string policiesHelp() {
-  return "usage: skewlab policies [--scene abc|PATH] [--json]\n"
-         "\n"
-         "Lists every inheritance policy: its engine (family), the engine's setting, the world matrix it\n"
-         "computes (column vectors: W world, P parent world, node local (t, R, s)) and the source it was\n"
-         "read from. With --scene, also evaluates every policy on that scene and prints the groups of\n"
-         "policies that give the same world matrices there: every entry within 64 float eps of\n"
-         "max(1, largest |entry|), grouped transitively; the largest difference inside a group and the\n"
-         "smallest between groups are printed in the same units. A scene file's per-node \"inherit\" is\n"
-         "applied to the policies of its family.\n"
-         "\n"
-         "  --scene S    a preset (" + [] {
-           std::string s;
-           for (auto n : presetNames()) s += (s.empty() ? "" : ", ") + std::string(n);
-           return s;
-         }() + ") or a scene JSON file\n"
-         "  --json       machine-readable output\n"
-         "  -h, --help   this text\n";
-}
-
 int runPoliciesCommand(std::vector<std::string> args) {
-  std::optional<std::string> sceneSpec;
+  SceneArguments given;
   bool json = false;
-  ArgCursor cursor(std::move(args));
-  while (!cursor.done()) {
-    if (cursor.flag("-h") || cursor.flag("--help")) {
-      std::cout << policiesHelp();
-      return kExitOk;
-    }
-    if (auto v = cursor.option("--scene")) sceneSpec = *v;
-    else if (cursor.flag("--json")) json = true;
-    else throw UsageError("unknown argument \"" + cursor.peek() + "\"");
-  }
+  Parser parser("skewlab policies",
+                "Lists every inheritance policy: its engine (family), the engine's setting, the world matrix it\n"
+                "computes (column vectors: W world, P parent world, node local (t, R, s)) and the source it was\n"
+                "read from. With --scene, also evaluates every policy on that scene and prints the groups of\n"
+                "policies that give the same world matrices there: every entry within 64 float eps of\n"
+                "max(1, largest |entry|), grouped transitively; the largest difference inside a group and the\n"
+                "smallest between groups are printed in the same units. A scene file's per-node \"inherit\" is\n"
+                "applied to the policies of its family.");
+  addSceneOptions(parser, given, kSceneFlag, "");
+  parser.addFlag("--json", json, "machine-readable output");
+  if (!parser.parse(std::move(args))) return kExitOk;
   std::optional<Scene> scene;
   std::optional<Grouping> grouping;
-  if (sceneSpec) {
-    scene = resolveScene(*sceneSpec);
+  if (given.scene) {
+    scene = resolveScene(*given.scene);
     grouping = groupPolicies(*scene);
   }
 

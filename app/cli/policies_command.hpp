@@ -9,7 +9,4 @@ namespace skewlab::cli {
 /// `skewlab policies [--scene S] [--json]`. Returns the exit code.
 int runPoliciesCommand(std::vector<std::string> args);
 
-/// The help text of `skewlab policies`.
-std::string policiesHelp();
-
 }  // namespace skewlab::cli

@@ -1,6 +1,7 @@
 #include "cli/scene_options.hpp"
 
 #include "cli/args.hpp"
+#include "cli/parser.hpp"
 
 #include <skewlab/io/scene_file.hpp>
 #include <skewlab/policy.hpp>
@@ -141,6 +142,41 @@ void applySet(Scene& scene, std::string_view assignment) {
     return;
   }
   setParameter(scene, ref, parseNumberList(assignment.substr(eq + 1), "--set " + ref.text()));
+}
+
+void addSceneOptions(Parser& parser, SceneArguments& into, unsigned flags, std::string_view sceneDefault) {
+  if (flags & kSceneFlag) {
+    std::string presets;
+    for (auto n : presetNames()) presets += (presets.empty() ? "" : ", ") + std::string(n);
+    parser.addText("--scene", into.scene,
+                   "a preset (" + presets + ")\nor a scene JSON file" +
+                       (sceneDefault.empty() ? std::string() : "; " + std::string(sceneDefault)),
+                   "S");
+  }
+  if (flags & kModeFlag) {
+    std::string modes = "inheritance policy (default: the scene file's \"policy\", else chain):";
+    for (const auto& p : policyCatalog()) modes += "\n  " + std::string(p.name) + ": " + std::string(p.summary);
+    parser.addValue("--mode", [&into](const std::string& v) { into.mode = checkPolicy(v); }, modes, "M");
+  }
+  if (flags & kSetFlag)
+    parser.addRepeated("--set", into.sets,
+                       "override a parameter; repeatable. P is NODE.FIELD or NODE.FIELD.COMPONENT with FIELD\n"
+                       "position | rotation (Euler XYZ, degrees) | scale | shape (width,height) |\n"
+                       "inherit (a policy of the mode's family for that node, empty for the mode's own).\n"
+                       "e.g. --set B.rotation.z=50   --set A.scale=2,1,1   --set A.scale=3\n"
+                       "     --mode fbx-rsrs --set B.inherit=fbx-rrs",
+                       "P=V");
+  if (flags & kSweepFlag)
+    parser.addText("--sweep", into.sweep,
+                   "STEPS values of one component P (NODE.FIELD.COMPONENT) from FROM to TO inclusive,\n"
+                   "in order, with one policy object (temporal policies carry state step to step)",
+                   "P=FROM:TO:STEPS");
+}
+
+Scene sceneFromArguments(const SceneArguments& arguments, std::string_view fallback) {
+  Scene scene = resolveScene(arguments.scene ? std::string_view(*arguments.scene) : fallback);
+  for (const auto& s : arguments.sets) applySet(scene, s);
+  return scene;
 }
 
 SweepSpec parseSweep(std::string_view text, const Scene& scene) {

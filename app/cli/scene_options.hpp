@@ -1,6 +1,7 @@
 #pragma once
-// Scene selection and parameter edits shared by `world`, `render` and `app`:
-//   --scene abc|PATH, --set NODE.FIELD=VALUE, --sweep NODE.FIELD=FROM:TO:STEPS, --mode POLICY.
+// Scene selection and parameter edits shared by `world`, `policies`, `render` and `app`:
+//   --scene abc|PATH, --set NODE.FIELD=VALUE, --sweep NODE.FIELD=FROM:TO:STEPS, --mode POLICY,
+// defined once (addSceneOptions) for every command's Parser, and what their values mean.
 // What it does NOT do: evaluate or print anything.
 #include <skewlab/policy.hpp>
 #include <skewlab/scene.hpp>
@@ -13,6 +14,26 @@
 #include <vector>
 
 namespace skewlab::cli {
+
+class Parser;
+
+/// The shared scene flags as given (the values are checked when the scene is known, except --mode).
+struct SceneArguments {
+  std::optional<std::string> scene;  // unset: the command's default (abc), or none for `policies`
+  std::optional<std::string> mode;   // checked by checkPolicy as parsed; unset: effectiveMode's choice
+  std::vector<std::string> sets;     // in order
+  std::optional<std::string> sweep;
+};
+
+/// Which of the shared flags a command takes.
+enum SceneFlag : unsigned { kSceneFlag = 1, kModeFlag = 2, kSetFlag = 4, kSweepFlag = 8 };
+
+/// Defines the shared flags named by `flags` (SceneFlag bits) on `parser`, storing into `into`.
+/// `sceneDefault` ends --scene's help line ("default abc").
+void addSceneOptions(Parser& parser, SceneArguments& into, unsigned flags, std::string_view sceneDefault = "default abc");
+
+/// The --scene value (or `fallback`) resolved, with the --set assignments applied in order.
+Scene sceneFromArguments(const SceneArguments& arguments, std::string_view fallback = "abc");
 
 /// A preset name (see skewlab::presetNames) or a scene file path. Throws InputError for a file that
 /// cannot be read or is invalid, UsageError for a name that is neither a preset nor an existing file.

@@ -149,6 +149,14 @@ TEST_CASE("bad input: one line, a reason, exit 2 (usage) or 1 (bad file)") {
       {"world --sweep B.rotation.z=0:90", 2, "expected FROM:TO:STEPS"},
       {"world --sweep B.rotation.z=0:90:0", 2, "out of range"},
       {"frobnicate", 2, "unknown command \"frobnicate\""},
+      {"world --bogus=3", 2, "unknown argument \"--bogus=3\""},
+      {"world stray", 2, "unknown argument \"stray\""},
+      {"world --json=yes", 2, "--json takes no value"},
+      {"world --mode=sideways", 2, "unknown mode \"sideways\""},
+      {"world --set", 2, "--set needs a value"},
+      {"policies --bogus", 2, "unknown argument \"--bogus\""},
+      {"policies --scene", 2, "--scene needs a value"},
+      {"policies --scene=nowhere", 2, "unknown scene \"nowhere\""},
       {"world --scene " + broken.string(), 1, broken.string() + ":4:1: invalid JSON"},
   };
   for (const Case& c : cases) {
@@ -164,8 +172,10 @@ TEST_CASE("bad input: one line, a reason, exit 2 (usage) or 1 (bad file)") {
 
 namespace {
 // The flags a subcommand's parser matches, read from its source files: every "--flag" string
-// literal there (the parsers match flags as whole literals: cursor.option("--fps")). Help text
-// mentions flags inside longer literals, so this is what the parser takes, not what --help says.
+// literal there (the parsers define or match flags as whole literals: parser.addFlag("--json", ...),
+// cursor.option("--fps")), and the shared scene flags its addSceneOptions call names
+// (kSceneFlag -> --scene, ...; defined once in app/cli/scene_options.cpp). Help text mentions flags
+// inside longer literals, so this is what the parser takes, not what --help says.
 std::set<std::string> parserFlags(const std::vector<std::string>& files) {
   std::set<std::string> flags;
   const auto flagChar = [](char c) { return std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '-'; };
@@ -177,6 +187,12 @@ std::set<std::string> parserFlags(const std::vector<std::string>& files) {
       std::size_t end = at + 3;
       while (end < source.size() && flagChar(source[end])) ++end;
       if (end > at + 3 && end < source.size() && source[end] == '"') flags.insert(source.substr(at + 1, end - at - 1));
+    }
+    for (std::size_t at = source.find("addSceneOptions("); at != std::string::npos; at = source.find("addSceneOptions(", at + 1)) {
+      const std::string call = source.substr(at, source.find(')', at) - at);
+      for (const auto& [bit, flag] : std::map<std::string, std::string>{
+               {"kSceneFlag", "--scene"}, {"kModeFlag", "--mode"}, {"kSetFlag", "--set"}, {"kSweepFlag", "--sweep"}})
+        if (call.find(bit) != std::string::npos) flags.insert(flag);
     }
   }
   return flags;
@@ -234,6 +250,33 @@ TEST_CASE("help texts list every flag") {
   }
   const auto world = runSkewlab("world --help");
   for (const auto& p : policyCatalog()) CHECK(world.out.find(std::string(p.name)) != std::string::npos);
+}
+
+TEST_CASE("world: --flag=value and --flag value give the same output, a repeated single flag keeps the last") {
+  const auto spaced = runSkewlab("world --json --scene deep --mode trs --set N1.rotation.z=50 --set N0.scale=2,1,1 --sweep N3.position.x=0:1:3");
+  const auto joined = runSkewlab("world --json --scene=deep --mode=trs --set=N1.rotation.z=50 --set=N0.scale=2,1,1 --sweep=N3.position.x=0:1:3");
+  REQUIRE_MESSAGE(spaced.exitCode == 0, spaced.err);
+  CHECK(joined.exitCode == 0);
+  CHECK(joined.out == spaced.out);
+  const auto last = runSkewlab("world --json --mode chain --scene abc --mode=trs --scene deep --set N1.rotation.z=50 --set N0.scale=2,1,1 --sweep N3.position.x=0:1:3");
+  CHECK(last.out == spaced.out);
+  const auto chain = runSkewlab("world --json --scene deep --mode chain --set N1.rotation.z=50 --set N0.scale=2,1,1 --sweep N3.position.x=0:1:3");
+  CHECK(chain.out != spaced.out);  // the mode reaches the output, so the equalities above mean something
+}
+
+TEST_CASE("help: usage line, the command's prose, one line per flag from its definition") {
+  for (const char* command : {"world", "policies", "decompose", "app"}) {
+    const std::string name = command;
+    CAPTURE(name);
+    const auto help = runSkewlab(name + " --help");
+    REQUIRE(help.exitCode == 0);
+    CHECK(help.err.empty());
+    CHECK(help.out.rfind("usage: skewlab " + name + " [OPTIONS]", 0) == 0);
+    CHECK(help.out.find("-h,--help") != std::string::npos);
+    CHECK(runSkewlab(name + " --bogus -h").out == help.out);  // help wins over a bad argument
+  }
+  CHECK(runSkewlab("world --help").out.find("--scene S") != std::string::npos);
+  CHECK(runSkewlab("decompose --help").out.find("MATRIX") != std::string::npos);
 }
 
 TEST_CASE("world --sweep: decompose swaps B's long side past 45 deg; decompose-temporal does not") {
