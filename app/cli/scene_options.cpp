@@ -163,8 +163,8 @@ void addSceneOptions(Parser& parser, SceneArguments& into, unsigned flags, std::
                        "override a parameter; repeatable. P is NODE.FIELD or NODE.FIELD.COMPONENT with FIELD\n"
                        "position | rotation (Euler XYZ, degrees) | scale | shape (width,height) |\n"
                        "inherit (a policy of the mode's family for that node, empty for the mode's own).\n"
-                       "e.g. --set B.rotation.z=50   --set A.scale=2,1,1   --set A.scale=3\n"
-                       "     --mode fbx-rsrs --set B.inherit=fbx-rrs",
+                       "e.g. --set B.rotation.z=50   --set A.scale=2,1,1   --set A.scale=3" +
+                           std::string((flags & kModeFlag) ? "\n     --mode fbx-rsrs --set B.inherit=fbx-rrs" : ""),
                        "P=V");
   if (flags & kSweepFlag)
     parser.addText("--sweep", into.sweep,

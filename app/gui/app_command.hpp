@@ -10,7 +10,4 @@ namespace skewlab::gui {
 /// Runs `skewlab app ARGS` (args exclude "app"). Returns the exit code.
 int runAppCommand(std::vector<std::string> args);
 
-/// The --help text.
-std::string appCommandHelp();
-
 }  // namespace skewlab::gui
