@@ -1,7 +1,8 @@
 #pragma once
-// Command-line plumbing shared by every subcommand: a cursor over the arguments, strict number
-// and size parsing, the two error kinds and the one mapping of exceptions to exit codes.
-// What it does NOT do: know any subcommand's flags.
+// Command-line plumbing shared by every subcommand: strict number and size parsing, the two error
+// kinds and the one mapping of exceptions to exit codes; and ArgCursor, the hand-written walk that
+// remains for `skewlab render` (render_command.cpp, story_frames.cpp). Flags are defined on
+// cli::Parser (parser.hpp). What it does NOT do: know any subcommand's flags.
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -38,7 +39,8 @@ inline constexpr int kExitInternalError = 70;
 /// The one home of this mapping: the skewlab dispatcher and skewlab_gui_dev both go through it.
 int runMappingErrors(std::string_view where, const std::function<int()>& body);
 
-/// Walks the arguments of one subcommand.
+/// Walks the arguments of one subcommand: what remains for the render command (render_command.cpp,
+/// story_frames.cpp) until it moves onto cli::Parser; other commands use cli::Parser.
 class ArgCursor {
  public:
   explicit ArgCursor(std::vector<std::string> args) : args_(std::move(args)) {}
