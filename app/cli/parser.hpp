@@ -11,7 +11,8 @@
 //     command's own), whose UsageError messages reach the user unchanged;
 //   * CLI11's refusals become UsageErrors in our words: `unknown argument "--foo"` (also for a
 //     stray positional), `--mode needs a value`, `--json takes no value`;
-//   * -h / --help anywhere prints the help on stdout, whatever else the line holds;
+//   * -h / --help anywhere before a "--" prints the help on stdout, whatever else the line holds;
+//     after "--" nothing is a flag (an unknown argument, or the positional's value);
 //   * rules between flags after parsing, with our messages: atMostOne ("cannot be combined"),
 //     oneOf ("give one of A, B or C"), needs ("--step needs --story").
 // What it does NOT do: print errors or choose exit codes (cli::runMappingErrors does), use
