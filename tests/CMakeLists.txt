@@ -1,12 +1,18 @@
-# Test suites, all registered with CTest.
-#   skewlab_core_tests : doctest unit and property tests of core/   (label: core)
-#   tests/cli          : the skewlab executable driven as a user would (label: cli)
-#   tests/text         : the catalogue, core's prose in Chinese, numbers (label: text)
-#   tests/render       : golden-image tests of the renderer          (label: render)
-#   tests/gui          : `skewlab app` driven by scripts, its golden  (labels: gui, render)
-#   tests/install      : find_package(skewlab) from a consumer        (label: install)
-#   tests/packages     : every system file used comes from the package list (label: packages)
-#   tests/support      : shared helpers (RNG, norms, processes, the golden-image comparator)
+# Test suites, all registered with CTest. Each folder registers its own tests in its own
+# CMakeLists.txt, and a test's CTest label is the name of that folder (ctest -L <folder>); this file
+# registers none.
+#   tests/core       : doctest unit and property tests of core/ (label core; under preset web the
+#                      same suite as WebAssembly under node, label web, the build flavour)
+#   tests/cli        : the skewlab executable driven as a user would
+#   tests/text       : the catalogue, core's prose in Chinese, numbers
+#   tests/render     : the renderer's and `skewlab render`'s goldens, animated output, the handout
+#   tests/gui        : `skewlab app` driven by scripts, headless and under Xvfb, its full-UI goldens
+#   tests/install    : find_package(skewlab) from a consumer
+#   tests/packages   : every system file used comes from the package list
+#   tests/fuzz       : libFuzzer targets, one CTest test running them all (SKEWLAB_FUZZ=ON, clang)
+#   tests/bench      : benchmarks, no CTest test
+#   tests/support    : shared helpers (RNG, norms, processes, the golden-image comparator)
+#   tests/sanitizers : the LeakSanitizer suppressions scripts/test.sh's asan stage uses
 if(EMSCRIPTEN)
   include(${SKEWLAB_DOCTEST_MODULE})
 else()
@@ -17,22 +23,10 @@ else()
   find_program(SKEWLAB_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 endif()
 
-file(GLOB SKEWLAB_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
-add_executable(skewlab_core_tests ${SKEWLAB_CORE_TEST_SOURCES})
-target_link_libraries(skewlab_core_tests PRIVATE skewlab::core doctest::doctest)
-target_include_directories(skewlab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-skewlab_warnings(skewlab_core_tests)
+add_subdirectory(core)
 if(EMSCRIPTEN)
-  # The same suite as WebAssembly under node (CMAKE_CROSSCOMPILING_EMULATOR, preset web): the data
-  # files it reads through node's own file system (NODERAWFS), a heap that grows.
-  target_link_options(skewlab_core_tests PRIVATE -sNODERAWFS=1 -sALLOW_MEMORY_GROWTH=1 -sTOTAL_STACK=1048576
-                      -sEXIT_RUNTIME=1)
-  # node's stdout counts as a terminal: no colour codes in the test list that discovery parses.
-  target_compile_definitions(skewlab_core_tests PRIVATE DOCTEST_CONFIG_COLORS_NONE)
-  doctest_discover_tests(skewlab_core_tests TEST_PREFIX "wasm: " PROPERTIES LABELS web)
-  return()
+  return()  # preset web: core's suite only
 endif()
-doctest_discover_tests(skewlab_core_tests PROPERTIES LABELS core)
 
 if(SKEWLAB_BUILD_APP)
   add_subdirectory(cli)
@@ -41,17 +35,7 @@ if(SKEWLAB_BUILD_APP)
   add_subdirectory(gui)
 endif()
 
-# skewlab::core is usable from another CMake project after `cmake --install`, and installs only
-# its public headers (core/CMakeLists.txt: everything outside a detail/ folder).
-get_target_property(SKEWLAB_INTERNAL_HEADERS skewlab_core SKEWLAB_INTERNAL_HEADERS)
-string(REPLACE ";" "|" SKEWLAB_INTERNAL_HEADERS "${SKEWLAB_INTERNAL_HEADERS}")
-add_test(NAME "install: find_package(skewlab) from a consumer project"
-         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
-                 "-DINTERNAL_HEADERS=${SKEWLAB_INTERNAL_HEADERS}"
-                 "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINK_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
-set_tests_properties("install: find_package(skewlab) from a consumer project" PROPERTIES LABELS install)
-
+add_subdirectory(install)
 add_subdirectory(packages)
 
 # Benchmarks (tests/bench): built in Release when Google Benchmark and Eigen3 are found; never a CTest test.

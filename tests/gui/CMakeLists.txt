@@ -1,8 +1,8 @@
-# GUI tests: `skewlab app` (skewlab_gui_dev, the same code and flags as its own executable) driven
-# by input scripts, headless and in the real GLFW window under Xvfb, and the whole UI's goldens.
-#   label gui    : state checks (the dumped scene / policy after scripted input, against core's
-#                  numbers), error exits, Xvfb
-#   label render : the full-UI golden images (screenshots/app-abc.png, app-abc-zh.png)
+# GUI tests (label gui, every test here): `skewlab app` (skewlab_gui_dev, the same code and flags as
+# its own executable) driven by input scripts, headless and in the real GLFW window under Xvfb:
+# state checks (the dumped scene / policy after scripted input, against core's numbers), error
+# exits, Xvfb, and the whole UI's goldens (render.app_abc*: screenshots/app-abc.png and
+# app-abc-zh.png; re-bless: SKEWLAB_BLESS=1 ctest -R render.app_abc).
 
 # The data behind the panels, without a window: the lesson registry, the Snuggle tab's row model
 # against core's candidate matrices, the catalogue's pseudo-locale, the factor-chain view's caption,
@@ -42,5 +42,5 @@ add_dependencies(skewlab_gui_scenario_tests skewlab_gui_dev skewlab_gui_text_che
 skewlab_warnings(skewlab_gui_scenario_tests)
 doctest_discover_tests(skewlab_gui_scenario_tests TEST_SPEC "gui.*" TEST_LIST skewlab_gui_scenarios
                        PROPERTIES LABELS gui SKIP_REGULAR_EXPRESSION "SKIPPED:")
-# The two full-UI goldens (screenshots/app-abc.png, app-abc-zh.png; re-bless: SKEWLAB_BLESS=1 ctest -R render.app_abc).
-doctest_discover_tests(skewlab_gui_scenario_tests TEST_SPEC "render.*" TEST_LIST skewlab_gui_goldens PROPERTIES LABELS render)
+# The two full-UI goldens (screenshots/app-abc.png, app-abc-zh.png).
+doctest_discover_tests(skewlab_gui_scenario_tests TEST_SPEC "render.*" TEST_LIST skewlab_gui_goldens PROPERTIES LABELS gui)

@@ -1,4 +1,4 @@
-// GUI scenarios (labels gui and render): `skewlab app` (skewlab_gui_dev) driven by an input script
+// GUI scenarios (label gui): `skewlab app` (skewlab_gui_dev) driven by an input script
 // from tests/gui/data, in the headless OSMesa path or in the real GLFW window under Xvfb. Each case
 // parses the dumped state (--dump-state) and checks it, and where the dump holds numbers, checks
 // them against core's own evaluation done here: the scene as dumped (core's parser), the policy by
