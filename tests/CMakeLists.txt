@@ -33,6 +33,16 @@ if(SKEWLAB_BUILD_APP)
   add_subdirectory(text)
   add_subdirectory(render)
   add_subdirectory(gui)
+
+  # Re-bless every golden in screenshots/ from this build: cmake --build <dir> --target bless-goldens.
+  # The renderer's and `skewlab render`'s (tests/render, the cases named "golden*") and the full
+  # UI's (tests/gui, the cases named "render.*").
+  add_custom_target(bless-goldens
+    COMMAND ${CMAKE_COMMAND} -E env SKEWLAB_BLESS=1 $<TARGET_FILE:skewlab_render_tests> "--test-case=golden*"
+    COMMAND ${CMAKE_COMMAND} -E env SKEWLAB_BLESS=1 $<TARGET_FILE:skewlab_gui_scenario_tests> "--test-case=render.*"
+    COMMENT "Re-blessing the goldens in screenshots/"
+    VERBATIM)
+  add_dependencies(bless-goldens skewlab_render_tests skewlab_gui_scenario_tests)
 endif()
 
 add_subdirectory(install)

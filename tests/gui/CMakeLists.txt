@@ -2,7 +2,7 @@
 # its own executable) driven by input scripts, headless and in the real GLFW window under Xvfb:
 # state checks (the dumped scene / policy after scripted input, against core's numbers), error
 # exits, Xvfb, and the whole UI's goldens (render.app_abc*: screenshots/app-abc.png and
-# app-abc-zh.png; re-bless: SKEWLAB_BLESS=1 ctest -R render.app_abc).
+# app-abc-zh.png; the bless-goldens target, tests/CMakeLists.txt, re-blesses them with the others).
 
 # The data behind the panels, without a window: the lesson registry, the Snuggle tab's row model
 # against core's candidate matrices, the catalogue's pseudo-locale, the factor-chain view's caption,

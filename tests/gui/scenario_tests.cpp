@@ -5,7 +5,7 @@
 // name (core's catalogue), the decompositions by core's functions. The lesson ids come from the
 // lesson registry, not from --help. Each TEST_CASE is its own CTest test (doctest_discover_tests).
 //   render.app_abc_golden / render.app_abc_zh_golden: the whole UI against screenshots/app-abc*.png;
-//   SKEWLAB_BLESS set: bless it (SKEWLAB_BLESS=1 ctest -R render.app_abc).
+//   SKEWLAB_BLESS set: bless it (cmake --build <dir> --target bless-goldens blesses every golden).
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
@@ -226,7 +226,7 @@ void checkAppGolden(const std::string& name, const std::string& caseName, std::i
     MESSAGE("blessed " << golden.string());
     return;
   }
-  INFO("re-bless: SKEWLAB_BLESS=1 ctest -R " << caseName);
+  INFO("re-bless: cmake --build <build dir> --target bless-goldens (or SKEWLAB_BLESS=1 ctest -R " << caseName << ")");
   checkSamePicture(actual, golden, "full-UI golden mismatch");
 }
 

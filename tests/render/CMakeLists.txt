@@ -1,5 +1,6 @@
-# Render tests (label: render): golden images of the abc demo frames, error paths, sequences,
-# and byte-identical output across llvmpipe thread counts.
+# Render tests (label: render): golden images of the renderer and of `skewlab render` (the test
+# cases named "golden: ..."; re-blessed by the bless-goldens target, tests/CMakeLists.txt), error
+# paths, sequences, and byte-identical output across llvmpipe thread counts.
 add_executable(skewlab_render_tests render_tests.cpp)
 target_link_libraries(skewlab_render_tests PRIVATE skewlab_headless doctest::doctest)
 target_compile_definitions(skewlab_render_tests PRIVATE
@@ -15,13 +16,6 @@ add_test(NAME render.same_across_llvmpipe_threads
   COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:skewlab_render_demo>
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/lp-threads -P ${CMAKE_CURRENT_SOURCE_DIR}/same_across_threads.cmake)
 set_tests_properties(render.same_across_llvmpipe_threads PROPERTIES LABELS render)
-
-# Re-bless the goldens in screenshots/ from this build: cmake --build <dir> --target bless-goldens
-add_custom_target(bless-goldens
-  COMMAND ${CMAKE_COMMAND} -E env SKEWLAB_BLESS=1 $<TARGET_FILE:skewlab_render_tests> "--test-case=golden*"
-  DEPENDS skewlab_render_tests
-  COMMENT "Re-blessing the goldens in screenshots/"
-  VERBATIM)
 
 # The rules that keep the view's text readable (render/text_layout): no GL, no ImGui (the
 # catalogue, app/text, gives the "(+N more)" line).

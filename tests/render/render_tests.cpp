@@ -1,11 +1,11 @@
 // Golden-image and error-path tests of the headless renderer (label: render).
 //
-// Goldens live in <repo>/screenshots/abc-{chain,trs,compare}.png. A frame passes when it has the
-// golden's size, no channel differs by more than 2, and at most 1% of pixels differ at all (the
-// one comparator, tests/support/golden_image.hpp; on the Mesa these were blessed with, frames are
-// byte-identical). A failure writes <name>.actual.png and
-// <name>.diff.png into the build directory and names them. Re-bless with
-//   SKEWLAB_BLESS=1 ctest -L render -R golden     or     cmake --build <dir> --target bless-goldens
+// Goldens live in <repo>/screenshots/<name>.png, one per TEST_CASE named "golden: ...". A frame
+// passes when it has the golden's size, no channel differs by more than 2, and at most 1% of pixels
+// differ at all (the one comparator, tests/support/golden_image.hpp; on the Mesa these were blessed
+// with, frames are byte-identical). A failure writes <name>.actual.png and <name>.diff.png into the
+// build directory and names them. SKEWLAB_BLESS=1 blesses instead; every golden, these and
+// tests/gui's full-UI ones, is re-blessed by   cmake --build <dir> --target bless-goldens
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
