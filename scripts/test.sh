@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # README command 2: install what is missing, build, and run the whole test suite:
-#   1. the release build (GCC, warnings are errors) and its CTest suite (core, cli, render, gui,
-#      install) under strace, then the package audit (label packages) on what it opened and ran;
+#   1. the release build (GCC, warnings are errors) and its CTest suite (core, cli, text, render,
+#      gui, install) under strace, then label packages: the package audit on what it opened and
+#      ran, and the check that every test's label is its folder;
 #   2. preset asan: every target (app, tests, benchmarks, fuzzers) compiled again with clang,
 #      warnings are errors, under AddressSanitizer + UndefinedBehaviorSanitizer, and the same CTest
 #      suite run under them. That suite includes the libFuzzer targets, each for SKEWLAB_FUZZ_SECONDS

@@ -1,6 +1,6 @@
 # Test suites, all registered with CTest. Each folder registers its own tests in its own
-# CMakeLists.txt, and a test's CTest label is the name of that folder (ctest -L <folder>); this file
-# registers none.
+# CMakeLists.txt, and a test's CTest label is the name of that folder (ctest -L <folder>), checked
+# by packages.test_labels_are_folders; this file registers none.
 #   tests/core       : doctest unit and property tests of core/ (label core; under preset web the
 #                      same suite as WebAssembly under node, label web, the build flavour)
 #   tests/cli        : the skewlab executable driven as a user would
@@ -8,7 +8,7 @@
 #   tests/render     : the renderer's and `skewlab render`'s goldens, animated output, the handout
 #   tests/gui        : `skewlab app` driven by scripts, headless and under Xvfb, its full-UI goldens
 #   tests/install    : find_package(skewlab) from a consumer
-#   tests/packages   : every system file used comes from the package list
+#   tests/packages   : every system file used comes from the package list; the labels are the folders
 #   tests/fuzz       : libFuzzer targets, one CTest test running them all (SKEWLAB_FUZZ=ON, clang)
 #   tests/bench      : benchmarks, no CTest test
 #   tests/support    : shared helpers (RNG, norms, processes, the golden-image comparator)
