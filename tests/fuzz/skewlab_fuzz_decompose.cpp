@@ -1,9 +1,12 @@
 // libFuzzer target: bytes -> a 4x4 affine matrix -> affineDecompose, checked against the contract in
 // decompose_invariants.hpp; a violation traps (__builtin_trap) and libFuzzer saves the input. With
-// the default options the same matrix also goes through affineDecomposeBatch with every available
-// kernel (scalar, AVX2, AVX-512; double runs the scalar kernel), once alone and once among identity
-// lanes so that it sits in every lane position of a step; each lane's factors are held to the same
-// contract (checkFactors), and a lane the kernel finishes itself must agree with the scalar status.
+// the per-call default options (byte 0 bits 2-5 clear) the same matrix also goes through
+// affineDecomposeBatch and rebuildShearFreeBatch with every available kernel (scalar, AVX2, AVX-512;
+// double runs the scalar kernel), once alone and once among identity lanes so that it sits in every
+// lane position of a step. A lane stands for affineDecompose with the batch's methods
+// (kBatchPolarMethod, kBatchSpectralMethod; batch.hpp), so it is held to the contract for those
+// methods (checkFactors) and to that call's status; a lane the batch finishes by that call (every
+// lane of the scalar kernel, a lane a SIMD kernel hands off) must equal it bit for bit.
 // Input layout:
 //   byte 0, bits 0-1: encoding. 0 = 12 raw float bit patterns, 1 = 12 raw double bit patterns (every
 //         NaN, Inf, subnormal, huge and tiny value is reachable), 2 = float and 3 = double built
@@ -46,11 +49,25 @@ template <class Scalar>
   __builtin_trap();
 }
 
+// What a batch lane computes (batch.hpp): affineDecompose with the kernels' methods, otherwise the
+// default options (no residuals, no candidate angles).
+AffineOptions batchMethods() {
+  AffineOptions options;
+  options.polar.method = kBatchPolarMethod;
+  options.spectral.method = kBatchSpectralMethod;
+  return options;
+}
+
+template <class Scalar> bool sameBits(const Scalar* a, const Scalar* b, std::size_t n) {
+  return std::memcmp(a, b, n * sizeof(Scalar)) == 0;
+}
+
 // The batch path on m: every available kernel, m alone (lane 0) and m at lane `slot` of a batch of
 // identities (so that over the inputs it sits in every lane position of a step and in tails).
 template <class Scalar> void runBatch(const Mat4<Scalar>& m, std::size_t slot) {
-  // The default options are what the batch computes (batch.cpp): no residuals, no candidate angles.
-  const DecomposeStatus scalarStatus = affineDecompose(m).status;
+  const AffineOptions methods = batchMethods();
+  const AffineDecomposition<Scalar> scalar = affineDecompose(m, methods);
+  const DecomposeStatus scalarStatus = scalar.status;
   for (const BatchKernel kernel : {BatchKernel::scalar, BatchKernel::avx2, BatchKernel::avx512}) {
     if (!batchKernelAvailable(kernel)) continue;
     const char* name = kernel == BatchKernel::scalar ? "batch scalar" : kernel == BatchKernel::avx2 ? "batch avx2" : "batch avx512";
@@ -58,13 +75,20 @@ template <class Scalar> void runBatch(const Mat4<Scalar>& m, std::size_t slot) {
       std::vector<Mat4<Scalar>> lanes(at + 1, Mat4<Scalar>(Scalar(1)));
       lanes[at] = m;
       BatchDecomposition<Scalar> out;
-      affineDecomposeBatch<Scalar>(lanes, out, {kernel});
+      const BatchReport batch = affineDecomposeBatch<Scalar>(lanes, out, {kernel});
       const test::DecomposedFactors<Scalar> f{out.status[at], out.t[at], out.R[at], out.U[at], out.k[at], out.f[at], 0};
-      const test::InvariantReport r = test::checkFactors(m, f);
+      const test::InvariantReport r = test::checkFactors(m, f, methods);
       if (r.violation) report(r.violation, m, r, f.status, name, f.k, f.f);
       // Every lane stands for affineDecompose: a lane the kernel finished must not be called ok
       // where the scalar path says singular (the issue 11 bug), nor the reverse.
       if (f.status != scalarStatus) report("batch status differs from affineDecompose", m, r, f.status, name, f.k, f.f);
+      // The scalar kernel runs that call, and a SIMD kernel hands the lanes it is unsure of to it (m
+      // alone: the report says whether it did); both give its bits.
+      const bool handedOff = kernel == BatchKernel::scalar || (lanes.size() == 1 && batch.scalarItems == 1);
+      if (handedOff &&
+          !(sameBits(&f.t.x, &scalar.t.x, 3) && sameBits(&f.R[0][0], &scalar.R[0][0], 9) &&
+            sameBits(&f.U[0][0], &scalar.U[0][0], 9) && sameBits(&f.k.x, &scalar.k.x, 3) && sameBits(&f.f, &scalar.f, 1)))
+        report("a lane finished by affineDecompose differs from it", m, r, f.status, name, f.k, f.f);
       std::vector<Mat4<Scalar>> rebuilt(lanes.size());
       rebuildShearFreeBatch<Scalar>(lanes, rebuilt, {kernel});
       if (r.inputFinite)
@@ -77,7 +101,8 @@ template <class Scalar> void runBatch(const Mat4<Scalar>& m, std::size_t slot) {
 }
 
 template <class Scalar>
-void run(const std::uint8_t* data, std::size_t size, bool raw, int lowRank, const AffineOptions& options) {
+void run(const std::uint8_t* data, std::size_t size, bool raw, int lowRank, const AffineOptions& options,
+         bool perCallDefaults) {
   Mat4<Scalar> m(Scalar(1));
   std::size_t at = 0;
   auto byte = [&]() -> std::uint8_t { return at < size ? data[at++] : 0; };
@@ -111,10 +136,7 @@ void run(const std::uint8_t* data, std::size_t size, bool raw, int lowRank, cons
   // Same input, same answer (no hidden state in the default path).
   const AffineDecomposition<Scalar> again = affineDecompose(m, options);
   if (again.status != d.status || again.R != d.R || again.U != d.U || !(again.k == d.k)) __builtin_trap();
-  // The batch computes affineDecompose with the default options (identity snuggle).
-  const bool defaults = options.polar.method == PolarMethod::scaled && options.spectral.method == SpectralMethod::jacobi &&
-                        options.spectral.qrShift && !options.snuggleReference;
-  if (defaults) runBatch(m, 1 + size % (2 * detail::kMaxLanes));
+  if (perCallDefaults) runBatch(m, 1 + size % (2 * detail::kMaxLanes));
 }
 
 }  // namespace
@@ -137,11 +159,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     options.snuggleReference = glm::mat3_cast(q);
   }
   const int lowRank = mode >> 6;
+  const bool perCallDefaults = (mode & (4 | 8 | 16 | 32)) == 0;
   switch (mode & 3) {
-    case 0: run<float>(data + 1, size - 1, true, lowRank, options); break;
-    case 1: run<double>(data + 1, size - 1, true, lowRank, options); break;
-    case 2: run<float>(data + 1, size - 1, false, lowRank, options); break;
-    default: run<double>(data + 1, size - 1, false, lowRank, options); break;
+    case 0: run<float>(data + 1, size - 1, true, lowRank, options, perCallDefaults); break;
+    case 1: run<double>(data + 1, size - 1, true, lowRank, options, perCallDefaults); break;
+    case 2: run<float>(data + 1, size - 1, false, lowRank, options, perCallDefaults); break;
+    default: run<double>(data + 1, size - 1, false, lowRank, options, perCallDefaults); break;
   }
   return 0;
 }
