@@ -1,11 +1,11 @@
-// GUI scenarios (labels gui and render): `skewlab app` (skewlab_gui_dev) driven by an input script
+// GUI scenarios (label gui): `skewlab app` (skewlab_gui_dev) driven by an input script
 // from tests/gui/data, in the headless OSMesa path or in the real GLFW window under Xvfb. Each case
 // parses the dumped state (--dump-state) and checks it, and where the dump holds numbers, checks
 // them against core's own evaluation done here: the scene as dumped (core's parser), the policy by
 // name (core's catalogue), the decompositions by core's functions. The lesson ids come from the
 // lesson registry, not from --help. Each TEST_CASE is its own CTest test (doctest_discover_tests).
 //   render.app_abc_golden / render.app_abc_zh_golden: the whole UI against screenshots/app-abc*.png;
-//   SKEWLAB_BLESS set: bless it (SKEWLAB_BLESS=1 ctest -R render.app_abc).
+//   SKEWLAB_BLESS set: bless it (cmake --build <dir> --target bless-goldens blesses every golden).
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
@@ -229,7 +229,7 @@ void checkAppGolden(const std::string& name, const std::string& caseName, std::i
     MESSAGE("blessed " << golden.string());
     return;
   }
-  INFO("re-bless: SKEWLAB_BLESS=1 ctest -R " << caseName);
+  INFO("re-bless: cmake --build <build dir> --target bless-goldens (or SKEWLAB_BLESS=1 ctest -R " << caseName << ")");
   checkSamePicture(actual, golden, "full-UI golden mismatch");
 }
 
