@@ -36,34 +36,6 @@ ImageSize parseImageSize(std::string_view text, std::string_view flag) {
           static_cast<int>(parseInteger(text.substr(x + 1), name + " height", kMinImageSide, kMaxImageSide))};
 }
 
-std::optional<std::string> ArgCursor::option(std::string_view flagName) {
-  if (done()) return std::nullopt;
-  const std::string& a = peek();
-  if (a == flagName) {
-    ++index_;
-    if (done()) throw UsageError(std::string(flagName) + " needs a value");
-    return take();
-  }
-  if (a.size() > flagName.size() && a.compare(0, flagName.size(), flagName) == 0 && a[flagName.size()] == '=') {
-    ++index_;
-    return a.substr(flagName.size() + 1);
-  }
-  return std::nullopt;
-}
-
-std::string ArgCursor::value(std::string_view flagName) {
-  if (done()) throw UsageError(std::string(flagName) + " needs a value");
-  return take();
-}
-
-bool ArgCursor::flag(std::string_view flagName) {
-  if (!done() && peek() == flagName) {
-    ++index_;
-    return true;
-  }
-  return false;
-}
-
 std::string_view trim(std::string_view text) {
   const auto isSpace = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
   while (!text.empty() && isSpace(text.front())) text.remove_prefix(1);

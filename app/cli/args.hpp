@@ -1,8 +1,7 @@
 #pragma once
 // Command-line plumbing shared by every subcommand: strict number and size parsing, the two error
-// kinds and the one mapping of exceptions to exit codes; and ArgCursor, the hand-written walk that
-// remains for `skewlab render` (render_command.cpp, story_frames.cpp). Flags are defined on
-// cli::Parser (parser.hpp). What it does NOT do: know any subcommand's flags.
+// kinds and the one mapping of exceptions to exit codes. Flags are defined on cli::Parser
+// (parser.hpp). What it does NOT do: know any subcommand's flags.
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -38,26 +37,6 @@ inline constexpr int kExitInternalError = 70;
 /// `where` names the command as typed ("skewlab", "skewlab render"). Never throws.
 /// The one home of this mapping: the skewlab dispatcher and skewlab_gui_dev both go through it.
 int runMappingErrors(std::string_view where, const std::function<int()>& body);
-
-/// Walks the arguments of one subcommand: what remains for the render command (render_command.cpp,
-/// story_frames.cpp) until it moves onto cli::Parser; other commands use cli::Parser.
-class ArgCursor {
- public:
-  explicit ArgCursor(std::vector<std::string> args) : args_(std::move(args)) {}
-  bool done() const { return index_ >= args_.size(); }
-  const std::string& peek() const { return args_[index_]; }
-  std::string take() { return args_[index_++]; }
-  /// The value after flag `flag` (the cursor is just past the flag). Accepts "--flag=value" too.
-  std::string value(std::string_view flag);
-  /// If the next argument is `flag` or starts with `flag=`, consumes it and returns its value.
-  std::optional<std::string> option(std::string_view flag);
-  /// If the next argument is exactly `flag`, consumes it.
-  bool flag(std::string_view flag);
-
- private:
-  std::vector<std::string> args_;
-  std::size_t index_ = 0;
-};
 
 /// The whole string as a finite number ("1e-3", "-2", "0x1p-3" are fine; "1,5", "nan", "" are not).
 /// `what` names the value in the error message.

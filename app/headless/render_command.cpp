@@ -11,6 +11,7 @@
 #include "text/phrase.hpp"
 
 #include <cli/args.hpp>
+#include <cli/parser.hpp>
 #include <cli/report.hpp>
 #include <cli/scene_options.hpp>
 
@@ -41,52 +42,113 @@ const HostedLessonFrames* hostedFor(const RenderRequest& o, std::span<const Host
   return nullptr;
 }
 
-// ---- The one parser.
+// ---- The one parser: every flag defined once (cli::Parser, CLI11), its help line generated.
 
-RenderRequest parse(std::vector<std::string> args) {
-  RenderRequest o;
-  cli::ArgCursor cursor(std::move(args));
-  const auto note = [&](std::string_view flag) { o.given.emplace_back(flag); };
-  while (!cursor.done()) {
-    const std::string flag = cursor.peek().substr(0, cursor.peek().find('='));
-    if (auto v = cursor.option("--scene")) o.sceneSpec = *v;
-    else if (auto m = cursor.option("--mode")) o.mode = cli::checkPolicy(*m);
-    else if (auto c = cursor.option("--compare")) {
-      o.compare.clear();
-      for (auto name : cli::split(*c, ',')) o.compare.push_back(cli::checkPolicy(cli::trim(name)));
-      if (o.compare.size() > kMaxComparePanels)
-        throw UsageError("--compare takes at most " + std::to_string(kMaxComparePanels) + " policies, got " +
-                         std::to_string(o.compare.size()));
-    } else if (auto g = cursor.option("--ghost")) o.ghost = cli::checkPolicy(*g);
-    else if (auto s = cursor.option("--set")) o.sets.push_back(*s);
-    else if (auto w = cursor.option("--sweep")) o.sweep = *w;
-    else if (auto l = cursor.option("--lesson")) {
-      if (lessons::findLesson(*l) == nullptr)
-        throw UsageError("unknown lesson \"" + *l + "\" (" + lessons::lessonIdsJoined(", ") + ")");
-      o.lesson = *l;
-    } else if (cursor.flag("--story")) o.lesson = "story";  // the story lesson's own flag, kept as a shorthand
-    else if (auto n = cursor.option("--node")) o.node = *n;
-    else if (auto f = cursor.option("--frames")) o.frames = static_cast<int>(cli::parseInteger(*f, "--frames", 1, 100000));
-    else if (auto t = cursor.option("--at")) o.at = cli::parseNumber(*t, "--at");
-    else if (auto st = cursor.option("--step")) o.step = static_cast<int>(cli::parseInteger(*st, "--step", 1, 1000));
-    else if (auto z = cursor.option("--size")) {
-      const cli::ImageSize size = cli::parseImageSize(*z, "--size");
-      o.width = size.width;
-      o.height = size.height;
-      o.sizeGiven = true;
-    } else if (auto d = cursor.option("--out")) o.outDir = *d;
-    else if (auto p = cursor.option("--output")) o.output = *p;
-    else if (auto h = cursor.option("--html")) o.html = *h;
-    else if (auto lang = cursor.option("--lang")) {
-      if (std::string error = parseLanguageTags(*lang, o.languages); !error.empty()) throw UsageError(error);
-    } else if (auto fps = cursor.option("--fps")) o.fps = static_cast<int>(cli::parseInteger(*fps, "--fps", encode::kAnyFps.min, encode::kAnyFps.max));
-    else if (auto loop = cursor.option("--loop")) o.loop = static_cast<int>(cli::parseInteger(*loop, "--loop", 0, 65535));
-    else if (cursor.flag("--pingpong")) o.pingpong = true;
-    else if (cursor.flag("--quiet")) o.quiet = true;
-    else throw UsageError("unknown argument \"" + cursor.peek() + "\"");
-    note(flag);
-  }
-  return o;
+std::string fpsText(encode::FpsRange r) { return std::to_string(r.min) + "-" + std::to_string(r.max); }
+
+const char* const kRenderHeader =
+    "Renders frames headlessly (OSMesa, no display needed) to PNG, GIF or MP4, or a handout page: the\n"
+    "world grid, each node's rectangle, its basis arrows and the x/y angle core computed, a caption and\n"
+    "the matrices. The frames come from one source: the scene, a --sweep of it, or a lesson (--lesson\n"
+    "ID); every output works for every source.";
+
+std::string renderFooter(std::span<const HostedLessonFrames> hosted) {
+  std::string drawnByApp;
+  for (const HostedLessonFrames& h : hosted) drawnByApp += (drawnByApp.empty() ? "" : ", ") + std::string(h.lessonId);
+  return "A lesson drawn by the app's presenter mode (" + (drawnByApp.empty() ? std::string("none") : drawnByApp) +
+         "): one 1920x1080 frame per step (DIR/story_01.png ...),\n"
+         "--step N one step; --output F.gif|.mp4: the whole lesson, --frames N per step (default 3 s), or with\n"
+         "--step N one loop of that step's motion; --html DIR: its handout page (GIF, MP4, HTML: 960x540).\n\n"
+         "Files are written to a temp name and renamed, so no truncated file is ever left under the final name.";
+}
+
+/// Parses into `o`; false when --help was printed.
+bool parse(std::vector<std::string> args, RenderRequest& o, std::span<const HostedLessonFrames> hosted) {
+  cli::Parser parser("skewlab render", kRenderHeader, renderFooter(hosted));
+  cli::SceneArguments scene;
+  std::vector<std::pair<std::string, const CLI::Option*>> flags;
+  const auto note = [&](const std::string& flag, const CLI::Option* option) { flags.emplace_back(flag, option); };
+  cli::addSceneOptions(parser, scene, cli::kSceneFlag | cli::kModeFlag | cli::kSetFlag | cli::kSweepFlag);
+  for (const char* flag : {"--scene", "--mode", "--set", "--sweep"}) note(flag, parser.app().get_option(flag));
+  note("--compare", parser.addValue(
+                        "--compare",
+                        [&](const std::string& v) {
+                          o.compare.clear();
+                          for (auto name : cli::split(v, ',')) o.compare.push_back(cli::checkPolicy(cli::trim(name)));
+                          if (o.compare.size() > kMaxComparePanels)
+                            throw UsageError("--compare takes at most " + std::to_string(kMaxComparePanels) + " policies, got " +
+                                             std::to_string(o.compare.size()));
+                        },
+                        "up to 6 policies in one frame, each panel captioned (e.g. chain,trs): up to 3 side by\n"
+                        "side, more in a 2x3 grid captioned with each policy's engine, setting and B's x/y angle\n"
+                        "(default size 1920x1080 then)",
+                        "P1,P2,..."));
+  note("--ghost", parser.addValue("--ghost", [&](const std::string& v) { o.ghost = cli::checkPolicy(v); },
+                                  "draw each node under policy P as a dashed ghost (e.g. --mode chain --ghost trs)", "P"));
+  note("--lesson", parser.addValue(
+                       "--lesson",
+                       [&](const std::string& v) {
+                         if (lessons::findLesson(v) == nullptr)
+                           throw UsageError("unknown lesson \"" + v + "\" (" + lessons::lessonIdsJoined(", ") + ")");
+                         o.lesson = v;
+                       },
+                       "a lesson of the app (" + lessons::lessonIdsJoined(", ") + ") on the scene under --mode,\n"
+                       "showing --node (default B): --frames N (default 61) spread over one pass of its motion\n"
+                       "(the factor chain: I -> Uᵀ -> K·Uᵀ -> S -> Q·S = X -> T·X, lesson time 0..5; polar: one frame\n"
+                       "per iterate), or --at T, one frame at lesson time T; a lesson that does not move is one frame",
+                       "ID"));
+  bool story = false;
+  note("--story", parser.addFlag("--story", story, "the same as --lesson story"));
+  note("--node", parser.addText("--node", o.node, "with --lesson: the node shown (default B)", "NAME"));
+  note("--frames", parser.addInteger("--frames", o.frames, 1, 100000, "with --lesson: the sequence's length (story: frames per step)"));
+  note("--at", parser.addValue("--at", [&](const std::string& v) { o.at = cli::parseNumber(v, "--at"); },
+                               "with --lesson: one frame at lesson time T", "T"));
+  note("--step", parser.addInteger("--step", o.step, 1, 1000, "with a lesson drawn by the app: that step only (1-based)"));
+  note("--size", parser.addValue(
+                     "--size",
+                     [&](const std::string& v) {
+                       const cli::ImageSize size = cli::parseImageSize(v, "--size");
+                       o.width = size.width;
+                       o.height = size.height;
+                       o.sizeGiven = true;
+                     },
+                     "pixels (default 1280x720); sizes scale, so 3840x2160 is a sharper 1280x720", "WxH"));
+  note("--output", parser.addText("--output", o.output,
+                                  "F.png: one frame; F.gif or F.mp4: the whole sequence (any sweep, lesson, compare) as\n"
+                                  "one animation, encoded while the frames render. GIF: one palette, no dithering, loops\n"
+                                  "forever; MP4: H.264 yuv420p (+faststart, odd sizes padded by one pixel)",
+                                  "F"));
+  note("--out", parser.addText("--out", o.outDir, "frames as DIR/frame_0000.png ...", "DIR"));
+  note("--html", parser.addText("--html", o.html,
+                                "DIR/index.html, a handout page: a lesson's steps, each with its narration, a picture\n"
+                                "(PNG) and an animation (GIF); the factor chain's in words of its own, other lessons and\n"
+                                "scenes in their frames' captions and lines; --size default 640x360, --fps default 12,\n"
+                                "--frames (default 61) shared among the steps",
+                                "DIR"));
+  note("--fps", parser.addInteger("--fps", o.fps, encode::kAnyFps.min, encode::kAnyFps.max,
+                                  "frames per second of a GIF (" + fpsText(encode::kGifFps) + ") or MP4 (" + fpsText(encode::kMp4Fps) +
+                                      "), default " + std::to_string(encode::EncodeOptions{}.fps)));
+  note("--loop", parser.addInteger("--loop", o.loop, 0, 65535, "a GIF plays N times (default 0: forever)"));
+  note("--pingpong", parser.addFlag("--pingpong", o.pingpong, "the sequence plays forward, then back (for sweeps that should swing back)"));
+  note("--lang", parser.addValue(
+                     "--lang",
+                     [&](const std::string& v) {
+                       if (std::string error = parseLanguageTags(v, o.languages); !error.empty()) throw UsageError(error);
+                     },
+                     "captions in English or Simplified Chinese (default: the locale, LC_ALL / LC_MESSAGES /\n"
+                     "LANG starting with zh -> Chinese; needs fonts-wqy-microhei); with --html a list (en,zh):\n"
+                     "one handout page per language",
+                     "en|zh|LIST"));
+  note("--quiet", parser.addFlag("--quiet", o.quiet, "no progress bar"));
+  if (!parser.parse(std::move(args))) return false;
+  o.sceneSpec = scene.scene.value_or("abc");
+  o.mode = scene.mode;
+  o.sets = scene.sets;
+  o.sweep = scene.sweep;
+  if (story) o.lesson = "story";
+  for (const auto& [flag, option] : flags)
+    if (cli::given(option)) o.given.push_back(flag);
+  return true;
 }
 
 // ---- The one validator (flags that contradict each other or the source, before any work).
@@ -459,68 +521,9 @@ int renderScene(const Scene& scene, const RenderRequest& o) {
 
 }  // namespace
 
-namespace {
-std::string fpsText(encode::FpsRange r) { return std::to_string(r.min) + "-" + std::to_string(r.max); }
-}  // namespace
-
-std::string renderHelp(std::span<const HostedLessonFrames> hosted) {
-  std::string hostedIds;
-  for (const HostedLessonFrames& h : hosted) hostedIds += (hostedIds.empty() ? "" : ", ") + std::string(h.lessonId);
-  return "usage: skewlab render [--scene abc|PATH] [--mode POLICY] [--compare P1,P2,...] [--ghost POLICY]\n"
-         "                      [--set NODE.FIELD=VALUE ...] [--sweep NODE.FIELD.C=FROM:TO:STEPS]\n"
-         "                      [--lesson ID [--node NAME] [--frames N | --at T] [--step N]] [--story]\n"
-         "                      [--size WxH] (--output FILE.png|.gif|.mp4 | --out DIR | --html DIR)\n"
-         "                      [--fps N] [--loop N] [--pingpong] [--lang en|zh|LIST] [--quiet]\n"
-         "\n"
-         "Renders frames headlessly (OSMesa, no display needed) to PNG, GIF or MP4, or a handout page:\n"
-         "the world grid, each node's rectangle, its basis arrows and the x/y angle core computed, a\n"
-         "caption and the matrices. The frames come from one source: the scene, a --sweep of it, or a\n"
-         "lesson (--lesson ID); every output works for every source.\n"
-         "\n"
-         "  --mode P       inheritance policy (default: the scene file's \"policy\", else chain): " + cli::policyNamesJoined(", ") + "\n"
-         "  --compare LIST up to 6 policies in one frame, each panel captioned (e.g. chain,trs): up to 3 side by\n"
-         "                 side, more in a 2x3 grid captioned with each policy's engine, setting and B's\n"
-         "                 x/y angle (default size 1920x1080 then)\n"
-         "  --ghost P      draw each node under policy P as a dashed ghost (e.g. --mode chain --ghost trs)\n"
-         "  --set, --sweep as in `skewlab world`; a sweep writes one frame per step, in order\n"
-         "  --lesson ID    a lesson of the app (" + lessons::lessonIdsJoined(", ") + ") on the scene under --mode,\n"
-         "                 showing --node (default B): --frames N (default 61) spread over one pass of its\n"
-         "                 motion (the factor chain: I -> Uᵀ -> K·Uᵀ -> S -> Q·S = X -> T·X, lesson time 0..5;\n"
-         "                 polar: its iterates), or --at T one frame at lesson time T; a lesson that does not\n"
-         "                 move is one frame\n"
-         "  --lesson story (or --story)  drawn by the app's presenter mode: one 1920x1080 frame per step\n"
-         "                 (DIR/story_01.png ...), --step N one step; --output F.gif|.mp4: the whole lesson,\n"
-         "                 --frames N per step (default 3 s), or with --step N one loop of that step's motion;\n"
-         "                 --html DIR: its handout page (GIF, MP4, HTML: 960x540)" +
-         (hostedIds.empty() ? std::string() : " [drawn by the app: " + hostedIds + "]") + "\n"
-         "  --size WxH     pixels (default 1280x720); sizes scale, so 3840x2160 is a sharper 1280x720\n"
-         "  --output F     F.png: one frame; F.gif or F.mp4: the whole sequence (any sweep, lesson, compare)\n"
-         "                 as one animation, encoded while the frames render. GIF: one palette, no dithering,\n"
-         "                 loops forever; MP4: H.264 yuv420p (+faststart, odd sizes padded by one pixel)\n"
-         "  --out DIR      frames as DIR/frame_0000.png ...\n"
-         "  --fps N        frames per second of a GIF (" + fpsText(encode::kGifFps) + ") or MP4 (" + fpsText(encode::kMp4Fps) +
-         "), default " + std::to_string(encode::EncodeOptions{}.fps) + "\n"
-         "  --loop N       a GIF plays N times (default 0: forever)\n"
-         "  --pingpong     the sequence plays forward, then back (for sweeps that should swing back)\n"
-         "  --html DIR     DIR/index.html, a handout page: a lesson's steps, each with its narration, a\n"
-         "                 picture (PNG) and an animation (GIF); the factor chain's in words of its own, other\n"
-         "                 lessons and scenes in their frames' captions and lines; --size default 640x360,\n"
-         "                 --fps default 12, --frames (default 61) shared among the steps\n"
-         "  --lang en|zh   captions in English or Simplified Chinese (default: the locale, LC_ALL /\n"
-         "                 LC_MESSAGES / LANG starting with zh -> Chinese; needs fonts-wqy-microhei);\n"
-         "                 with --html a list (en,zh): one handout page per language\n"
-         "  --quiet        no progress bar\n"
-         "\n"
-         "Files are written to a temp name and renamed, so no truncated file is ever left under the final name.\n";
-}
-
 int runRenderCommand(std::vector<std::string> args, std::span<const HostedLessonFrames> hosted) {
-  for (const std::string& a : args)
-    if (a == "-h" || a == "--help") {
-      std::cout << renderHelp(hosted);
-      return cli::kExitOk;
-    }
-  RenderRequest o = parse(std::move(args));
+  RenderRequest o;
+  if (!parse(std::move(args), o, hosted)) return cli::kExitOk;
   validateOutput(o);
   const HostedLessonFrames* host = hostedFor(o, hosted);
   if (host != nullptr) validateHosted(o, *host);

@@ -53,9 +53,7 @@ struct HostedLessonFrames {
 };
 
 /// Runs `skewlab render ARGS` with the lessons `hosted` draws, and returns the exit code
-/// (usage errors are thrown as cli::UsageError).
+/// (usage errors are thrown as cli::UsageError). --help prints the help generated from the flags.
 int runRenderCommand(std::vector<std::string> args, std::span<const HostedLessonFrames> hosted = {});
-
-std::string renderHelp(std::span<const HostedLessonFrames> hosted = {});
 
 }  // namespace skewlab::headless

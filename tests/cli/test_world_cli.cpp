@@ -211,12 +211,12 @@ bool mentions(const std::string& text, const std::string& flag) {
 }  // namespace
 
 TEST_CASE("help texts list every flag") {
-  // Each subcommand's parser sources (app/commands.cpp dispatches `render --story` to story_frames).
+  // Each subcommand's parser source (its one cli::Parser).
   const std::map<std::string, std::vector<std::string>> parsers{
       {"world", {"app/cli/world_command.cpp"}},
       {"policies", {"app/cli/policies_command.cpp"}},
       {"decompose", {"app/cli/decompose_command.cpp"}},
-      {"render", {"app/headless/render_command.cpp", "app/gui/story_frames.cpp"}},
+      {"render", {"app/headless/render_command.cpp"}},
       {"app", {"app/gui/app_command.cpp"}},
   };
   const auto top = runSkewlab("--help");
