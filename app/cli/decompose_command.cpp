@@ -127,6 +127,20 @@ template <class Scalar> int decompose(const DecomposeOptions& o, const ParsedMat
   return kExitOk;
 }
 
+/// A method flag read by core's name parser: "unknown --polar \"x\" (expected quaternion|scaled|newton)".
+template <class Method>
+void addMethodOption(Parser& parser, const std::string& flag, std::optional<Method> (*parse)(std::string_view),
+                     const std::string& expected, Method& target, const std::string& help) {
+  parser.addValue(
+      flag,
+      [flag, parse, expected, &target](const std::string& v) {
+        const std::optional<Method> m = parse(v);
+        if (!m) throw UsageError("unknown " + flag + " \"" + v + "\" (expected " + expected + ")");
+        target = *m;
+      },
+      help, "M");
+}
+
 }  // namespace
 
 int runDecomposeCommand(std::vector<std::string> args) {
@@ -143,26 +157,12 @@ int runDecomposeCommand(std::vector<std::string> args) {
                        "the last column, last row 0 0 0 1. Three rows of three give a 3x3 linear part.",
                        "more than one matrix given (quote the matrix as one argument)");
   parser.addFlag("--row-vector", o.rowVector, "read the text's convention instead (translation in the last row) and transpose");
-  parser.addValue(
-      "--polar",
-      [&o](const std::string& v) {
-        const auto m = parsePolarMethod(v);
-        if (!m) throw UsageError("unknown --polar \"" + v + "\" (expected quaternion|scaled|newton)");
-        o.affine.polar.method = *m;
-      },
-      "quaternion (Horn's 4x4 eigenvector, no iteration; default), scaled (Higham's\n"
-      "scaled Newton) or newton (the text's averaging, cap 20)",
-      "M");
-  parser.addValue(
-      "--spectral",
-      [&o](const std::string& v) {
-        const auto m = parseSpectralMethod(v);
-        if (!m) throw UsageError("unknown --spectral \"" + v + "\" (expected direct|jacobi|qr)");
-        o.affine.spectral.method = *m;
-      },
-      "direct (closed-form eigenvalues and cross-product eigenvectors; default),\n"
-      "jacobi (cyclic Jacobi) or qr (the text's QR iteration)",
-      "M");
+  addMethodOption(parser, "--polar", parsePolarMethod, "quaternion|scaled|newton", o.affine.polar.method,
+                  "quaternion (Horn's 4x4 eigenvector, no iteration; default), scaled (Higham's\n"
+                  "scaled Newton) or newton (the text's averaging, cap 20)");
+  addMethodOption(parser, "--spectral", parseSpectralMethod, "direct|jacobi|qr", o.affine.spectral.method,
+                  "direct (closed-form eigenvalues and cross-product eigenvectors; default),\n"
+                  "jacobi (cyclic Jacobi) or qr (the text's QR iteration)");
   parser.addValue(
       "--reference",
       [&o](const std::string& v) {
