@@ -7,7 +7,7 @@
 # The data behind the panels, without a window: the lesson registry, the Snuggle tab's row model
 # against core's candidate matrices, the catalogue's pseudo-locale, the factor-chain view's caption,
 # the story's steps and narrations against core (doctest). The catalogue itself is tests/text's.
-add_executable(skewlab_gui_unit_tests gui_unit_tests.cpp story_tests.cpp)
+add_executable(skewlab_gui_unit_tests gui_unit_tests.cpp)
 target_link_libraries(skewlab_gui_unit_tests PRIVATE skewlab_gui doctest::doctest)
 skewlab_warnings(skewlab_gui_unit_tests)
 doctest_discover_tests(skewlab_gui_unit_tests TEST_PREFIX "gui.unit: " PROPERTIES LABELS gui)

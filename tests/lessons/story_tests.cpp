@@ -1,8 +1,8 @@
-// The story lesson's step table (lessons/story.hpp) without a window: every step complete in both
+// The story lesson's step table (lessons/story.hpp) on the lessons library alone (no ImGui, no GL): every step complete in both
 // catalogue files, the narrations' numbers equal to core's, the steps' setups and motions.
 #include <doctest/doctest.h>
 
-#include "gui/lessons/lesson.hpp"
+#include "lessons/lesson.hpp"
 #include "lessons/story.hpp"
 #include "lessons/factor_chain.hpp"
 #include "lessons/polar.hpp"
@@ -24,10 +24,15 @@
 #include <vector>
 
 using namespace skewlab;
-using namespace skewlab::gui;
 using namespace skewlab::lessons;
 
 namespace {
+
+Workspace workspaceOf(Scene scene) {
+  Workspace w;
+  initWorkspace(w, std::move(scene));
+  return w;
+}
 
 std::string keyOf(text::TextId id) { return std::string(text::catalogueRows()[static_cast<std::size_t>(id)].key); }
 
@@ -39,8 +44,8 @@ int stepIndex(std::string_view id) {
   return -1;
 }
 
-AppState storyAt(std::string_view id) {
-  AppState state = makeInitialState(*makePreset("abc"));
+Workspace storyAt(std::string_view id) {
+  Workspace state = workspaceOf(*makePreset("abc"));
   state.lesson = "story";
   applyStoryStep(state, stepIndex(id));
   return state;
@@ -95,7 +100,7 @@ TEST_CASE("story: every step's title and narration are catalogue rows in both la
 }
 
 TEST_CASE("story: step 2's angle is core's diagnoseBasis of B under chain (the text's 126°)") {
-  const AppState state = storyAt("skew");
+  const Workspace state = storyAt("skew");
   const float angle = angleUnder(*makePreset("abc"), "chain", "B");
   CHECK(std::abs(angle - 126.0f) < 0.5f);  // the source text's figure, as the issue states it
   const std::string narration = storyNarration(state);
@@ -107,12 +112,12 @@ TEST_CASE("story: step 2's angle is core's diagnoseBasis of B under chain (the t
 }
 
 TEST_CASE("story: step 1 is rigid, step 4 puts chain and trs side by side with core's angles") {
-  const AppState first = storyAt("chain");
+  const Workspace first = storyAt("chain");
   CHECK(storyNarration(first).find(degreeText(diagnoseBasis(first.world.world[static_cast<std::size_t>(first.selected)]).angleXYDeg)) !=
         std::string::npos);
   CHECK(std::abs(diagnoseBasis(first.world.world[static_cast<std::size_t>(first.selected)]).angleXYDeg - 90.0f) < 1e-3f);
 
-  const AppState trs = storyAt("trs");
+  const Workspace trs = storyAt("trs");
   CHECK(trs.splitView);
   CHECK(trs.policy == "chain");
   CHECK(trs.comparePolicy == "trs");
@@ -124,7 +129,7 @@ TEST_CASE("story: step 1 is rigid, step 4 puts chain and trs side by side with c
 }
 
 TEST_CASE("story: step 3's angles are core's for the deep chain's N1 and last node") {
-  const AppState state = storyAt("deep");
+  const Workspace state = storyAt("deep");
   const Scene deep = *makePreset("deep");
   const std::string narration = storyNarration(state);
   CAPTURE(narration);
@@ -134,11 +139,11 @@ TEST_CASE("story: step 3's angles are core's for the deep chain's N1 and last no
 
 TEST_CASE("story: steps 5, 7 and 9 print core's decomposition of B") {
   // Each expectation is core's affineDecompose of B's world matrix, evaluated here by the step's
-  // policy through evaluateWorld (not through AppState), and printed as the narration prints it.
-  const auto worldOfB = [](const AppState& s) {
+  // policy through evaluateWorld (not through Workspace), and printed as the narration prints it.
+  const auto worldOfB = [](const Workspace& s) {
     return evaluateWorld(s.scene.hierarchy, s.policy).world[static_cast<std::size_t>(*s.scene.hierarchy.find("B"))];
   };
-  const AppState chain = storyAt("decompose");
+  const Workspace chain = storyAt("decompose");
   REQUIRE(chain.scene.hierarchy[chain.selected].name == "B");
   const AffineDecomposition<float> d = affineDecompose(worldOfB(chain));
   CHECK_MESSAGE(storyNarration(chain).find("k = (" + text::fixed(d.k.x, 3) + ", " + text::fixed(d.k.y, 3) + ", " +
@@ -147,7 +152,7 @@ TEST_CASE("story: steps 5, 7 and 9 print core's decomposition of B") {
   CHECK(currentLesson(chain).id == "story");
 
   // Step 7: the candidate count, the chosen candidate and its angle, snuggled towards I (Shoemake).
-  const AppState snuggle = storyAt("snuggle");
+  const Workspace snuggle = storyAt("snuggle");
   REQUIRE(!lessons::stateOf<lessons::SnuggleState>(snuggle).previousFrameReference);
   const AffineDecomposition<float> s = affineDecompose(worldOfB(snuggle));
   const std::string chosen = std::to_string(kSnuggleCandidateCount) + " candidates";
@@ -155,7 +160,7 @@ TEST_CASE("story: steps 5, 7 and 9 print core's decomposition of B") {
   CHECK_MESSAGE(storyNarration(snuggle).find(chosen) != std::string::npos, storyNarration(snuggle));
   CHECK_MESSAGE(storyNarration(snuggle).find(index) != std::string::npos, storyNarration(snuggle) << " lacks " << index);
 
-  const AppState mirror = storyAt("mirror");
+  const Workspace mirror = storyAt("mirror");
   REQUIRE(mirror.scene.hierarchy[mirror.selected].name == "B");
   const Mat4<float> b = worldOfB(mirror);
   const AffineDecomposition<float> m = affineDecompose(b);
@@ -166,7 +171,7 @@ TEST_CASE("story: steps 5, 7 and 9 print core's decomposition of B") {
 }
 
 TEST_CASE("story: past 45 degrees the identity snuggle swaps B's axes and the temporal one keeps them") {
-  AppState state = storyAt("swap");
+  Workspace state = storyAt("swap");
   CHECK(state.policy == "decompose");
   CHECK(state.comparePolicy == "decompose-temporal");
   CHECK(state.splitView);
@@ -186,7 +191,7 @@ TEST_CASE("story: past 45 degrees the identity snuggle swaps B's axes and the te
 TEST_CASE("story: motions loop, pause, and follow the slider") {
   // The factor chain, a frame at a time for 30 s: it runs up to M (t = 5), holds, and starts over
   // from I (t = 0) once per loop; never outside [0, 5 + the hold].
-  AppState state = storyAt("decompose");
+  Workspace state = storyAt("decompose");
   const float loop = storyMotionSeconds(state);
   REQUIRE(loop > 0.0f);
   int startsOver = 0;
@@ -209,7 +214,7 @@ TEST_CASE("story: motions loop, pause, and follow the slider") {
   // Every moving step: one loop later the pose is the same, half a loop later it is not.
   for (const char* id : {"chain", "decompose", "polar", "swap"}) {
     CAPTURE(id);
-    AppState moving = storyAt(id);
+    Workspace moving = storyAt(id);
     const float period = storyMotionSeconds(moving);
     REQUIRE(period > 0.0f);
     advanceStory(moving, 1.3f);
@@ -226,17 +231,17 @@ TEST_CASE("story: motions loop, pause, and follow the slider") {
   advanceStory(state, 1.0f);
   CHECK(std::abs(storyMotionValue(state) - 2.5f) < 1e-4f);
 
-  AppState spin = storyAt("chain");
+  Workspace spin = storyAt("chain");
   const float before = storyMotionValue(spin);
   advanceStory(spin, 1.0f);
   CHECK(std::abs(storyMotionValue(spin) - before - 30.0f) < 0.01f);  // 30°/s; 0.01° is float Euler round trip slack
   setStoryMotionValue(spin, 10.0f);
   CHECK(std::abs(storyMotionValue(spin) - 10.0f) < 0.01f);
 
-  AppState still = storyAt("skew");
+  Workspace still = storyAt("skew");
   CHECK(storyMotionRange(still).first == storyMotionRange(still).second);  // no motion, no slider
 
-  AppState steps = storyAt("chain");
+  Workspace steps = storyAt("chain");
   goToStoryStep(steps, -1);
   CHECK(lessons::stateOf<lessons::StoryState>(steps).step == 0);
   for (int i = 0; i < 20; ++i) goToStoryStep(steps, +1);
@@ -245,7 +250,7 @@ TEST_CASE("story: motions loop, pause, and follow the slider") {
 }
 
 TEST_CASE("story: leaving the story puts the teacher's document back, unsaved changes included") {
-  AppState state = makeInitialState(*makePreset("deep"));
+  Workspace state = workspaceOf(*makePreset("deep"));
   state.scene.hierarchy[2].local.position.x = 7.0f;  // an unsaved edit
   state.dirty = true;
   state.selected = 3;
@@ -267,7 +272,7 @@ TEST_CASE("story: leaving the story puts the teacher's document back, unsaved ch
 }
 
 TEST_CASE("story: quitting from presenter mode over unsaved work asks about that work") {
-  AppState state = makeInitialState(*makePreset("deep"));
+  Workspace state = workspaceOf(*makePreset("deep"));
   state.dirty = true;
   lessons::stateOf<lessons::StoryState>(state).presenting = true;
   state.lesson = "story";
@@ -278,7 +283,7 @@ TEST_CASE("story: quitting from presenter mode over unsaved work asks about that
   CHECK(state.scene.name == "deep");
   CHECK(state.dirty);
 
-  AppState clean = makeInitialState(*makePreset("deep"));
+  Workspace clean = workspaceOf(*makePreset("deep"));
   lessons::stateOf<lessons::StoryState>(clean).presenting = true;
   clean.lesson = "story";
   applyStoryStep(clean, 0);
