@@ -41,6 +41,12 @@ template <class Scalar> Mat3<Scalar> scaleFromIdentity(const Vec3<Scalar>& k, Sc
 }
 }  // namespace detail
 
+/// The transition under way at lesson time `time` (clamped to [0, 5]): ceil(time), at least 1.
+/// factorChainAt's `step`; the caption and the keyframe list name it.
+template <class Scalar> int factorChainStepAt(Scalar time) {
+  return std::max(1, static_cast<int>(std::ceil(std::clamp(time, Scalar(0), Scalar(kFactorChainSteps)))));
+}
+
 /// The lesson at time `time` in [0, 5] (clamped): transition ceil(time) is `fraction` done.
 ///   1: slerp(I, Uᵀ, s)            2: lerp(I, K, s) · Uᵀ          3: slerp(I, U, s) · K Uᵀ
 ///   4: lerp(1, f, s) · slerp(I, R, s) · S   (a mirror passes through zero: the flip)
@@ -48,7 +54,7 @@ template <class Scalar> Mat3<Scalar> scaleFromIdentity(const Vec3<Scalar>& k, Sc
 /// Precondition: d has finite factors (any status but not_finite draws sensibly).
 template <class Scalar> FactorChainFrame<Scalar> factorChainAt(const AffineDecomposition<Scalar>& d, Scalar time) {
   time = std::clamp(time, Scalar(0), Scalar(kFactorChainSteps));
-  const int step = std::max(1, static_cast<int>(std::ceil(time)));
+  const int step = factorChainStepAt(time);
   const Scalar s = time - Scalar(step - 1);
   const Mat3<Scalar> ut = d.Ut, kut = d.K * d.Ut, stretch = d.U * kut, x = d.F * d.R * stretch;
   Mat3<Scalar> now(Scalar(1)), before(Scalar(1));

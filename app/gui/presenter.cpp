@@ -8,6 +8,7 @@
 #include "gui/lessons/lesson.hpp"
 #include "gui/panels.hpp"
 #include "gui/widgets.hpp"
+#include "text/columns.hpp"
 #include "lessons/story.hpp"
 
 #include <GLFW/glfw3.h>  // key code constants only (io.KeysDown is indexed by GLFW key codes)
@@ -48,8 +49,7 @@ std::vector<std::string> proseLines(const std::string& text, float width) {
     if (!line.empty()) lines.push_back(line);
     line.clear();
     for (std::size_t i = 0; i < word.size();) {  // the word alone: whole if it fits, else by characters
-      std::size_t next = i + 1;
-      while (next < word.size() && (static_cast<unsigned char>(word[next]) & 0xC0) == 0x80) ++next;
+      const std::size_t next = i + text::codepointBytes(word, i);  // app/text's one decoder
       const std::string ch = word.substr(i, next - i);
       if (!line.empty() && !fits(line + ch)) {
         lines.push_back(line);

@@ -43,11 +43,18 @@ const FactorChainStep& factorChainStep(int keyframe) {
 // tests all draw the same in-betweens.
 Mat4<float> factorChainMatrix(const AffineDecomposition<float>& d, float t) { return factorChainAt(d, t).matrix; }
 
+float neighbouringKeyframe(float t, int direction) {
+  return direction > 0 ? std::min(static_cast<float>(kFactorChainSteps), std::floor(t) + 1.0f) : std::max(0.0f, std::ceil(t) - 1.0f);
+}
+
+int shownKeyframe(float t) {
+  return t <= 0.0f ? 0 : factorChainStepAt(t);
+}
+
 void stepFactorChain(Workspace& w, int direction) {
   FactorChainState& c = stateOf<FactorChainState>(w);
   c.playing = false;
-  c.t = direction > 0 ? std::min(static_cast<float>(kFactorChainSteps), std::floor(c.t) + 1.0f)
-                      : std::max(0.0f, std::ceil(c.t) - 1.0f);
+  c.t = neighbouringKeyframe(c.t, direction);
 }
 
 namespace {

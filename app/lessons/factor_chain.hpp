@@ -36,7 +36,15 @@ const FactorChainStep& factorChainStep(int keyframe);
 /// The matrix at continuous time t in [0, kFactorChainSteps] (integer t: the keyframe product).
 Mat4<float> factorChainMatrix(const AffineDecomposition<float>& d, float t);
 
-/// The previous (-1) or next (+1) keyframe from t: playback stops (the ← / → keys).
+/// The keyframe before (-1) or after (+1) lesson time t, within [0, kFactorChainSteps]: from a
+/// keyframe the neighbouring one, from between two the one in that direction.
+float neighbouringKeyframe(float t, int direction);
+
+/// The keyframe the view shows as reached at lesson time t: 0 at the start, else the end of the
+/// transition under way (core's factorChainFrame step, ceil(t)), as the caption names it.
+int shownKeyframe(float t);
+
+/// The ← / → keys: t moves to the neighbouring keyframe and playback stops.
 void stepFactorChain(Workspace& w, int direction);
 
 /// The headless frame of `render --lesson factor-chain` at lesson time t: the selected node's

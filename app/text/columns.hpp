@@ -17,12 +17,25 @@ constexpr bool isWideCodepoint(unsigned c) {
          (c >= 0xFFE0 && c <= 0xFFE6) || (c >= 0x20000 && c <= 0x3FFFD);
 }
 
+/// The bytes a UTF-8 sequence with lead byte `b` claims: 1 for ASCII, a stray continuation byte or
+/// an invalid lead; else 2, 3 or 4.
+constexpr std::size_t sequenceBytes(unsigned char b) {
+  return b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xE ? 3 : (b >> 3) == 0x1E ? 4 : 1;
+}
+
+/// The bytes of the codepoint starting at `text[i]` (i < text.size()): what its lead byte claims,
+/// at most what is left of `text`.
+constexpr std::size_t codepointBytes(std::string_view text, std::size_t i) {
+  const std::size_t n = sequenceBytes(static_cast<unsigned char>(text[i]));
+  return n < text.size() - i ? n : text.size() - i;
+}
+
 /// Calls `visit(codepoint)` for each codepoint of UTF-8 `text`, in order. A malformed or cut-off
 /// sequence gives its lead byte's bits and resumes after the bytes it claimed (never past the end).
 template <class Visit> constexpr void forEachCodepoint(std::string_view text, Visit visit) {
   for (std::size_t i = 0; i < text.size();) {
     const auto b = static_cast<unsigned char>(text[i]);
-    const std::size_t n = b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xE ? 3 : (b >> 3) == 0x1E ? 4 : 1;
+    const std::size_t n = sequenceBytes(b);
     unsigned c = n == 1 ? b : n == 2 ? (b & 0x1Fu) : n == 3 ? (b & 0x0Fu) : (b & 0x07u);
     for (std::size_t k = 1; k < n && i + k < text.size(); ++k) c = (c << 6) | (static_cast<unsigned char>(text[i + k]) & 0x3Fu);
     visit(c);

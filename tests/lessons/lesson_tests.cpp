@@ -161,3 +161,23 @@ TEST_CASE("Snuggle lesson: the previous-frame reference is core's TemporalSnuggl
   CHECK(lessons::stateOf<lessons::SnuggleState>(state).snuggled.snuggleIndex == fresh.snuggleIndex);
   CHECK(lessons::stateOf<lessons::SnuggleState>(state).snuggled.U == fresh.U);
 }
+
+TEST_CASE("factor-chain lesson: the keyframe list highlights the keyframe the caption names, and the keys step to neighbours") {
+  // t = 2.5 is half-way to S: the caption says step 3, so the list's arrow is at keyframe 3, not 2.
+  CHECK(shownKeyframe(0.0f) == 0);
+  CHECK(shownKeyframe(1e-3f) == 1);
+  CHECK(shownKeyframe(2.0f) == 2);
+  CHECK(shownKeyframe(2.5f) == 3);
+  CHECK(shownKeyframe(4.999f) == 5);
+  CHECK(shownKeyframe(5.0f) == 5);
+  for (float t : {0.25f, 1.0f, 2.5f, 4.999f}) {
+    CAPTURE(t);
+    if (t > 0.0f) CHECK(shownKeyframe(t) == factorChainAt(affineDecompose(Mat4<float>(1.0f)), t).step);  // core's step
+  }
+  CHECK(neighbouringKeyframe(2.5f, +1) == 3.0f);
+  CHECK(neighbouringKeyframe(2.5f, -1) == 2.0f);
+  CHECK(neighbouringKeyframe(2.0f, +1) == 3.0f);
+  CHECK(neighbouringKeyframe(2.0f, -1) == 1.0f);
+  CHECK(neighbouringKeyframe(5.0f, +1) == 5.0f);
+  CHECK(neighbouringKeyframe(0.0f, -1) == 0.0f);
+}

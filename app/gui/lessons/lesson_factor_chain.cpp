@@ -26,12 +26,12 @@ void transport(AppState& state) {
   tip(TextId::chain_play_tip);
   ImGui::SameLine();
   if (ImGui::Button(text::label(TextId::chain_previous_step, "previous-step").c_str()))
-    c.t = std::max(0.0f, std::ceil(c.t) - 1.0f);  // unlike ←, the button leaves playback running
+    c.t = lessons::neighbouringKeyframe(c.t, -1);  // unlike ←, the button leaves playback running
   remember(state, "factor-chain/previous-step");
   tip(TextId::chain_previous_step_tip);
   ImGui::SameLine();
   if (ImGui::Button(text::label(TextId::chain_next_step, "next-step").c_str()))
-    c.t = std::min(static_cast<float>(kFactorChainSteps), std::floor(c.t) + 1.0f);
+    c.t = lessons::neighbouringKeyframe(c.t, +1);
   remember(state, "factor-chain/next-step");
   tip(TextId::chain_next_step_tip);
   ImGui::SetNextItemWidth(width);
@@ -45,12 +45,12 @@ void transport(AppState& state) {
   tip(TextId::chain_speed_tip);
 }
 
-/// The keyframes, the current one highlighted with what it does.
+/// The keyframes, the one the view's caption names highlighted with what it does.
 void keyframeList(const AppState& state) {
-  const int current = static_cast<int>(std::floor(lessons::stateOf<lessons::FactorChainState>(state).t + 1e-4f));
+  const int current = lessons::shownKeyframe(lessons::stateOf<lessons::FactorChainState>(state).t);
   for (int k = 0; k <= kFactorChainSteps; ++k) {
     const FactorChainStep& s = factorChainStep(k);
-    const bool on = k == std::min(current, kFactorChainSteps);
+    const bool on = k == current;
     ImGui::TextColored(on ? kHighlight : kMuted, "%s %d  %s", on ? "\xE2\x86\x92" : " ", k,
                        text::verbatim(s.formula).c_str());  // core's formula: notation
     if (on) ImGui::TextWrapped("    %s", tr(s.meaning));
