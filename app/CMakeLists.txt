@@ -14,7 +14,7 @@ file(GLOB SKEWLAB_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/
 find_package(CLI11 CONFIG REQUIRED)  # header-only (libcli11-dev)
 add_library(skewlab_cli STATIC ${SKEWLAB_CLI_SOURCES})
 target_include_directories(skewlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(skewlab_cli PUBLIC skewlab::core nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(skewlab_cli PUBLIC skewlab::core skewlab_gltf nlohmann_json::nlohmann_json CLI11::CLI11)
 skewlab_warnings(skewlab_cli)
 
 add_subdirectory(text)

@@ -6,6 +6,7 @@
 
 #include "cli/args.hpp"
 #include "cli/decompose_command.hpp"
+#include "cli/inspect_command.hpp"
 #include "cli/policies_command.hpp"
 #include "cli/world_command.hpp"
 #include "gui/app_command.hpp"
@@ -33,6 +34,8 @@ const std::vector<Subcommand>& subcommands() {
       {"policies", "the policy catalogue (engine, setting, formula, source); which agree on a scene",
        cli::runPoliciesCommand},
       {"decompose", "M = T F R U K Uᵀ of one matrix, each factor labelled", cli::runDecomposeCommand},
+      {"inspect", "a glTF file's nodes: world axes, skew and det under glTF's chain and a policy; who shears and why",
+       cli::runInspectCommand},
       {"render", "frames without a display (OSMesa) to PNG, GIF, MP4 or a handout: scenes, policies, sweeps, every lesson",
        // The story's frames are the app's presenter mode run headless, so the app (gui/) draws them.
        [](std::vector<std::string> args) { return headless::runRenderCommand(std::move(args), gui::hostedLessonFrames()); }},

@@ -4,6 +4,9 @@
 
 file(GLOB_RECURSE SKEWLAB_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 file(GLOB_RECURSE SKEWLAB_CORE_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
+# io/gltf is its own library (skewlab_gltf, below): it links tinygltf, which core does not.
+list(FILTER SKEWLAB_CORE_SOURCES EXCLUDE REGEX "/io/gltf/")
+list(FILTER SKEWLAB_CORE_HEADERS EXCLUDE REGEX "/io/gltf/")
 # Public headers are every .hpp outside a detail/ folder. A detail/ folder holds internals (today
 # core/decompose/detail/: tolerances, the shared predicates, matrix helpers, QR, the rank-deficient
 # polar path, the SIMD kernels' lane block): core's sources and the white-box tests use them through
@@ -34,3 +37,8 @@ file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/include/skewlab
 target_include_directories(skewlab_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+# glTF 2.0 files through tinygltf (Debian libtinygltf-dev, a shared library): the native build only.
+if(NOT EMSCRIPTEN)
+  add_subdirectory(io/gltf)
+endif()

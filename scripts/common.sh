@@ -11,7 +11,7 @@ SKEWLAB_BUILD_DIR="$SKEWLAB_ROOT/build/$SKEWLAB_PRESET"
 # (each file's `dpkg -S` package must be one of these or one of their dependencies).
 SKEWLAB_PACKAGES=(
   cmake ninja-build g++ pkg-config
-  libglm-dev nlohmann-json3-dev doctest-dev libcli11-dev
+  libglm-dev nlohmann-json3-dev doctest-dev libcli11-dev libtinygltf-dev
   libosmesa6-dev libglfw3-dev libimgui-dev libstb-dev fonts-dejavu-core fonts-wqy-microhei
   xvfb xauth
   libbenchmark-dev libeigen3-dev gnuplot-nox jq python3 strace

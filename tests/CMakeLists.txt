@@ -5,6 +5,7 @@
 #                      same suite as WebAssembly under node, label web, the build flavour)
 #   tests/cli        : the skewlab executable driven as a user would
 #   tests/text       : the catalogue, core's prose in Chinese, numbers
+#   tests/gltf       : glTF files (core/io/gltf) and `skewlab inspect`
 #   tests/lessons    : the lesson models and the story on the lessons library alone (no ImGui, no GL)
 #   tests/render     : the renderer's and `skewlab render`'s goldens, animated output, the handout
 #   tests/gui        : `skewlab app` driven by scripts, headless and under Xvfb, its full-UI goldens
@@ -33,6 +34,7 @@ if(SKEWLAB_BUILD_APP)
   add_subdirectory(cli)
   add_subdirectory(text)
   add_subdirectory(lessons)
+  add_subdirectory(gltf)
   add_subdirectory(render)
   add_subdirectory(gui)
 

@@ -65,12 +65,15 @@ std::string prettyJson(const nlohmann::ordered_json& value) {
 
 std::string fixed(double value, int decimals) { return text::fixed(value, decimals); }
 
-nlohmann::ordered_json jsonDiagnostics(const BasisDiagnostics<float>& d) {
+template <class Scalar> nlohmann::ordered_json jsonDiagnostics(const BasisDiagnostics<Scalar>& d) {
   return {{"det", jsonNumber(d.det)},
           {"axis_lengths", jsonVector(d.axisLengths)},
           {"axis_angles_deg", {{"xy", jsonNumber(d.angleXYDeg)}, {"yz", jsonNumber(d.angleYZDeg)}, {"zx", jsonNumber(d.angleZXDeg)}}},
           {"skew_deg", {{"xy", jsonNumber(d.skewXYDeg)}, {"yz", jsonNumber(d.skewYZDeg)}, {"zx", jsonNumber(d.skewZXDeg)}}}};
 }
+
+template nlohmann::ordered_json jsonDiagnostics(const BasisDiagnostics<float>& d);
+template nlohmann::ordered_json jsonDiagnostics(const BasisDiagnostics<double>& d);
 
 std::string textDiagnostics(const BasisDiagnostics<float>& d) {
   return "det " + fixed(d.det) + "   axis lengths " + fixed(d.axisLengths.x) + " " + fixed(d.axisLengths.y) + " " +

@@ -55,7 +55,8 @@ std::string textRows(const glm::mat<C, R, Scalar>& m, const std::string& indent,
 }
 
 /// JSON of basis diagnostics: det, axis_lengths, axis_angles_deg {xy,yz,zx}, skew_deg {xy,yz,zx}.
-nlohmann::ordered_json jsonDiagnostics(const BasisDiagnostics<float>& d);
+/// Defined for float and double.
+template <class Scalar> nlohmann::ordered_json jsonDiagnostics(const BasisDiagnostics<Scalar>& d);
 
 /// One line: "det D   axis lengths a b c   angles xy .. yz .. zx ..   skew xy .."
 std::string textDiagnostics(const BasisDiagnostics<float>& d);

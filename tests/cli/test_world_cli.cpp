@@ -216,6 +216,7 @@ TEST_CASE("help texts list every flag") {
       {"world", {"app/cli/world_command.cpp"}},
       {"policies", {"app/cli/policies_command.cpp"}},
       {"decompose", {"app/cli/decompose_command.cpp"}},
+      {"inspect", {"app/cli/inspect_command.cpp"}},
       {"render", {"app/headless/render_command.cpp"}},
       {"app", {"app/gui/app_command.cpp"}},
   };
