@@ -4,6 +4,7 @@
 #include "render/imgui_layer.hpp"
 
 #include "render/frame_desc.hpp"
+#include "render/embedded_shaders.hpp"
 #include "render/imgui_gl3_backend.hpp"
 #include "text/catalogue.hpp"
 #include "text/columns.hpp"
@@ -120,7 +121,7 @@ ImGuiLayerCreateResult ImGuiLayer::create(GetProcFn getProc, ImGuiLayerOptions o
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // never write imgui.ini (headless runs, tests, CI)
   io.LogFilename = nullptr;
-  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+  if (!ImGui_ImplOpenGL3_Init(kBuildGlslDialect == GlslDialect::Es300 ? "#version 300 es" : "#version 330 core")) {
     ImGui::DestroyContext(layer->context_);
     layer->context_ = nullptr;
     ImGui::SetCurrentContext(previous);

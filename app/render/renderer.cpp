@@ -58,7 +58,8 @@ unsigned compileStage(const GlFunctions& gl, gl::GLenum stage, std::string_view 
 
 ProgramResult buildProgram(const GlFunctions& gl, std::string_view stem) {
   const std::string vertName = std::string(stem) + ".vert", fragName = std::string(stem) + ".frag";
-  const std::string_view vertSource = embeddedShader(vertName), fragSource = embeddedShader(fragName);
+  const std::string_view vertSource = embeddedShader(vertName, kBuildGlslDialect),
+                         fragSource = embeddedShader(fragName, kBuildGlslDialect);
   if (vertSource.empty() || fragSource.empty()) return {0, "shader " + std::string(stem) + " is not embedded"};
   std::string error;
   const unsigned vs = compileStage(gl, gl::VERTEX_SHADER, vertSource, vertName, error);
