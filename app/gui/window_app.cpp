@@ -1,22 +1,19 @@
-// window_app: `skewlab app` in a GLFW window: OpenGL 3.3 core, resizable, vsync, hi-DPI
-// aware (everything is laid out in framebuffer pixels; mouse positions are scaled to match).
-// GL entry points come from glfwGetProcAddress through the project's loader (render/gl_loader);
-// ImGui's GLFW backend (in libimgui.a) feeds input; the OpenGL3 backend is the project's copy.
+// window_app: `skewlab app` in a desktop GLFW window: OpenGL 3.3 core, resizable, vsync, hi-DPI
+// aware (everything is laid out in framebuffer pixels; the pointer is scaled to match). The loop:
+// events, the close question, input scripts, screenshots, --window-frames and --benchmark-frames.
+// Each frame is window_frame.hpp's (WindowFrames), the same as the browser host's (app/web).
 // It does NOT draw any panel itself (frame_loop.cpp) and does NOT link libGL directly.
 #include "gui/app_host.hpp"
 #include "gui/frame_loop.hpp"
 #include "gui/panels.hpp"
+#include "gui/window_frame.hpp"
 
 #include "headless/png_writer.hpp"
+#include "render/gl_loader.hpp"
 #include "render/imgui_layer.hpp"
-#include "render/palette.hpp"
-#include "render/renderer.hpp"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <backends/imgui_impl_glfw.h>
-#include <imgui.h>
-#include <imgui_internal.h>  // MarkIniSettingsDirty
 
 #include <algorithm>
 #include <chrono>
@@ -103,32 +100,14 @@ HostResult runWindowed(AppState& state, const AppOptions& options) {
 
   HostResult result;
   {
-    const render::GetProcFn getProc = glfwGetProcAddress;
-    render::RendererCreateResult renderer = render::Renderer::create(getProc);
-    render::ImGuiLayerCreateResult layer =
-        renderer.renderer ? render::ImGuiLayer::create(getProc) : render::ImGuiLayerCreateResult{};
-    if (!renderer.renderer || !layer.layer) {
+    WindowFrames::CreateResult created = WindowFrames::create(window, state, options);
+    if (!created.frames) {
       glfwDestroyWindow(window);
       glfwTerminate();
-      return {1, !renderer.renderer ? renderer.error : layer.error};
+      return {1, created.error};
     }
-    const render::GlFunctions& gl = renderer.renderer->gl();
-    // Window settings and the text size live in the user's config directory, never the working
-    // directory; the app reads and writes the file itself (io.IniFilename stays unset), atomically.
-    const std::string iniPath = imguiIniPath();
-    registerAppSettings(state);
-    if (!iniPath.empty()) loadImGuiSettings(iniPath);
-    if (options.textSizePercent > 0) state.textSizePercent = options.textSizePercent;  // the command line wins
-    if (options.language) state.language = *options.language;
-    text::Language savedLanguage = state.language;
-    ImGui_ImplGlfw_InitForOpenGL(window, true);
-
-    int fbW = 0, fbH = 0, styleHeight = 0, stylePercent = 0;
-    glfwGetFramebufferSize(window, &fbW, &fbH);
-    // Warm-up: build the font atlas before the GLFW backend's first frame (it checks the atlas).
-    requestFrameGlyphs(state, *layer.layer);
-    layer.layer->beginFrame(std::max(fbW, 1), std::max(fbH, 1));
-    ImGui::EndFrame();
+    WindowFrames& frames = *created.frames;
+    const render::GlFunctions& gl = frames.gl();
 
     ScriptedPointer scriptedPointer;
     std::string scriptError;
@@ -144,19 +123,9 @@ HostResult runWindowed(AppState& state, const AppOptions& options) {
         requestQuit(state);
         if (state.requests.quit) break;
       }
-      glfwGetFramebufferSize(window, &fbW, &fbH);
-      int winW = 0, winH = 0;
-      glfwGetWindowSize(window, &winW, &winH);
-      if (fbW <= 0 || fbH <= 0) {  // minimised
+      if (!frames.begin()) {  // minimised
         glfwWaitEvents();
         continue;
-      }
-      layer.layer->setUiScale(static_cast<float>(state.textSizePercent) / 100.0f);
-      if (fbH != styleHeight || state.textSizePercent != stylePercent) {
-        applyAppStyle(static_cast<float>(fbH) / render::kReferenceHeight * static_cast<float>(state.textSizePercent) / 100.0f);
-        if (stylePercent != 0 && state.textSizePercent != stylePercent) ImGui::MarkIniSettingsDirty();  // remember it
-        styleHeight = fbH;
-        stylePercent = state.textSizePercent;
       }
       const auto now = std::chrono::steady_clock::now();
       const float dt = std::min(0.1f, std::chrono::duration<float>(now - last).count());
@@ -165,13 +134,6 @@ HostResult runWindowed(AppState& state, const AppOptions& options) {
         frameMs.push_back(std::chrono::duration<double, std::milli>(now - last).count());
       last = now;
 
-      ImGui_ImplGlfw_NewFrame();
-      // The backend reports the mouse in window coordinates; the UI is laid out in framebuffer
-      // pixels (sharp text on hi-DPI screens), so scale the pointer to match.
-      ImGuiIO& io = ImGui::GetIO();
-      if (winW > 0 && winH > 0 && io.MousePos.x > -1e30f)
-        io.MousePos = ImVec2(io.MousePos.x * static_cast<float>(fbW) / static_cast<float>(winW),
-                             io.MousePos.y * static_cast<float>(fbH) / static_cast<float>(winH));
       // A script (--script with --window-frames) drives the real window: its pointer replaces
       // the one the backend just read, its keys go in as the key callback's would.
       ScriptFrameActions scripted;
@@ -181,18 +143,8 @@ HostResult runWindowed(AppState& state, const AppOptions& options) {
         scriptedPointer.capture();
         if (scripted.closeWindow) requestQuit(state);  // the close button's request, the same question
       }
-      gl.BindFramebuffer(render::gl::FRAMEBUFFER, 0);
-      gl.Viewport(0, 0, fbW, fbH);
-      const glm::vec4 bg = render::palette::kPanelBackground;  // behind the panels (they draw none)
-      gl.ClearColor(bg.r, bg.g, bg.b, 1.0f);
-      gl.Clear(render::gl::COLOR_BUFFER_BIT);
-      if (state.language != savedLanguage) ImGui::MarkIniSettingsDirty();  // View > Language: remember it
-      savedLanguage = state.language;
-      requestFrameGlyphs(state, *layer.layer);
-      const render::OverlayFonts& fonts = layer.layer->beginFrame(fbW, fbH);
-      chooseFrameLanguage(state, *layer.layer);
-      drawAppFrame(state, *renderer.renderer, fonts, fbW, fbH, benchmark ? 1.0f / 60.0f : dt);
-      layer.layer->endFrame();
+      frames.draw(benchmark ? 1.0f / 60.0f : dt);
+      const int fbW = frames.framebufferWidth(), fbH = frames.framebufferHeight();
 
       for (const std::filesystem::path& shot : scripted.screenshots)
         if (const headless::PngWriteResult written = headless::writePng(shot, readFramebuffer(gl, fbW, fbH)); !written)
@@ -208,18 +160,17 @@ HostResult runWindowed(AppState& state, const AppOptions& options) {
       }
       glfwSwapBuffers(window);
       if (frame == 0) firstFrameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-      if (ImGui::GetIO().WantSaveIniSettings && !iniPath.empty()) {
-        if (std::string e = saveImGuiSettings(iniPath); !e.empty()) state.status = e;
-      }
+      frames.afterSwap();
       if (smokeDone) break;
       if (benchmark && static_cast<int>(frameMs.size()) >= options.benchmarkFrames) break;
     }
     if (benchmark) {
+      const int fbW = frames.framebufferWidth(), fbH = frames.framebufferHeight();
       const double median = percentile(frameMs, 0.5), p99 = percentile(frameMs, 0.99);
       const double cpuMs = 1000.0 * (processCpuSeconds() - cpuAtWarmupEnd) / static_cast<double>(std::max<std::size_t>(frameMs.size(), 1));
       std::printf("frames %zu  size %dx%d  median %.2f ms (%.0f fps)  p99 %.2f ms  cpu %.2f ms/frame (all threads)\n",
                   frameMs.size(), fbW, fbH, median, median > 0 ? 1000.0 / median : 0.0, p99, cpuMs);
-      const render::AtlasStats atlas = layer.layer->atlasStats();
+      const render::AtlasStats atlas = frames.layer().atlasStats();
       std::printf("language %s  font atlas %dx%d (%.1f MB RGBA, %d CJK glyphs)  first frame %.0f ms after the window was asked for\n",
                   std::string(text::languageName(text::currentLanguage())).c_str(), atlas.width, atlas.height,
                   static_cast<double>(atlas.bytes) / (1024.0 * 1024.0), atlas.cjkGlyphs, firstFrameMs);
@@ -227,13 +178,6 @@ HostResult runWindowed(AppState& state, const AppOptions& options) {
     if (result.error.empty() && !scriptError.empty()) result = {1, scriptError};
     if (result.error.empty() && !options.dumpState.empty())
       if (std::string e = writeStateDump(state, options.dumpState); !e.empty()) result = {1, e};
-    // Dear ImGui saves a few seconds after a change; the last change before quitting is saved here.
-    if (!iniPath.empty()) {
-      if (std::string e = saveImGuiSettings(iniPath); !e.empty()) std::fprintf(stderr, "skewlab: %s\n", e.c_str());
-    }
-    ImGui_ImplGlfw_Shutdown();
-    layer.layer.reset();
-    renderer.renderer.reset();
   }
   glfwDestroyWindow(window);
   glfwTerminate();
