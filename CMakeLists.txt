@@ -9,7 +9,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(SKEWLAB_BUILD_APP "Build the skewlab executable (CLI, headless renderer, GUI)" ON)
+# Under emscripten the app is the browser build (app/web, preset web-app); off unless asked for.
+if(EMSCRIPTEN)
+  set(SKEWLAB_APP_DEFAULT OFF)
+else()
+  set(SKEWLAB_APP_DEFAULT ON)
+endif()
+option(SKEWLAB_BUILD_APP "Build the skewlab executable (CLI, headless renderer, GUI; under emscripten the browser app)"
+       ${SKEWLAB_APP_DEFAULT})
 option(SKEWLAB_BUILD_TESTS "Build the doctest suites and register them with CTest" ON)
 option(SKEWLAB_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI)" OFF)
 
@@ -27,8 +34,8 @@ function(skewlab_warnings target)
 endfunction()
 
 if(EMSCRIPTEN)
-  # The browser build (preset web): core and its tests compiled to WebAssembly, run under node.
-  set(SKEWLAB_BUILD_APP OFF CACHE BOOL "" FORCE)
+  # The browser builds: core and its tests compiled to WebAssembly, run under node (preset web);
+  # the app as a page (preset web-app, app/web).
   include(cmake/web_system_headers.cmake)
 else()
   find_package(glm CONFIG REQUIRED)

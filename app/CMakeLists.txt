@@ -8,10 +8,13 @@
 #   headless/ OSMesa contexts, PNG output, animations (uses render, encode); the `render` command (also cli)
 #                                                                          -> skewlab_headless, skewlab_render_command
 #   gui/      GLFW + Dear ImGui app, the `app` command (uses headless, render, cli) -> skewlab_gui
+#   web/      the browser host (emscripten): the same gui library without headless/encode -> skewlab_web
 # commands.cpp (the subcommand table) and main.cpp are the executable itself: commands.cpp is the
 # composition root, the one file that sees every layer, so it lives here and in no library.
 file(GLOB SKEWLAB_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-find_package(CLI11 CONFIG REQUIRED)  # header-only (libcli11-dev)
+if(NOT EMSCRIPTEN)  # under emscripten: cmake/web_system_headers.cmake
+  find_package(CLI11 CONFIG REQUIRED)  # header-only (libcli11-dev)
+endif()
 add_library(skewlab_cli STATIC ${SKEWLAB_CLI_SOURCES})
 target_include_directories(skewlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(skewlab_cli PUBLIC skewlab::core nlohmann_json::nlohmann_json CLI11::CLI11)
@@ -20,6 +23,11 @@ skewlab_warnings(skewlab_cli)
 add_subdirectory(text)
 add_subdirectory(render)
 add_subdirectory(lessons)
+if(EMSCRIPTEN)
+  add_subdirectory(gui)
+  add_subdirectory(web)
+  return()
+endif()
 add_subdirectory(encode)
 add_subdirectory(headless)
 add_subdirectory(gui)

@@ -1,5 +1,6 @@
-# Under the Emscripten toolchain (preset web): Debian's header-only glm, nlohmann-json and doctest as
-# imported INTERFACE targets of the same names that their CMake configs define on a native build.
+# Under the Emscripten toolchain (presets web, web-app): Debian's header-only glm, nlohmann-json,
+# doctest and CLI11 as imported INTERFACE targets of the same names that their CMake configs define
+# on a native build.
 # Their configs are not found under the toolchain's find root, and /usr/include itself cannot be an
 # include folder there (glibc's headers would shadow emscripten's libc), so each package's own
 # folder is linked into <build>/web-system-include and only that folder is searched.
@@ -7,7 +8,7 @@
 set(SKEWLAB_WEB_SYSTEM_INCLUDE ${CMAKE_BINARY_DIR}/web-system-include)
 file(MAKE_DIRECTORY ${SKEWLAB_WEB_SYSTEM_INCLUDE})
 foreach(spec "glm::glm|glm|libglm-dev" "nlohmann_json::nlohmann_json|nlohmann|nlohmann-json3-dev"
-             "doctest::doctest|doctest|doctest-dev")
+             "doctest::doctest|doctest|doctest-dev" "CLI11::CLI11|CLI|libcli11-dev")
   string(REPLACE "|" ";" spec "${spec}")
   list(GET spec 0 target)
   list(GET spec 1 folder)

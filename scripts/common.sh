@@ -17,7 +17,7 @@ SKEWLAB_PACKAGES=(
   libbenchmark-dev libeigen3-dev gnuplot-nox jq python3 strace
   clang libclang-rt-14-dev llvm
   libgif-dev libavcodec-dev libavformat-dev libswscale-dev libx264-dev chromium
-  emscripten
+  emscripten python3-fonttools
 )
 
 skewlab_install_packages() {
