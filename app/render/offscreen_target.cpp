@@ -81,7 +81,7 @@ void OffscreenTarget::copyTo(unsigned framebuffer, int x, int y) const {
   gl_.Disable(gl::SCISSOR_TEST);  // blits are scissored
   gl_.BindFramebuffer(gl::DRAW_FRAMEBUFFER, framebuffer);
   if (framebuffer != directCopyDestination_) {
-    directCopy_ = DirectCopy::untried;
+    directCopy_ = kFirstDirectCopy;
     directCopyDestination_ = framebuffer;
   }
   if (directCopy_ != DirectCopy::unsupported) {

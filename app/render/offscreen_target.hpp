@@ -59,7 +59,14 @@ class OffscreenTarget {
   int width_ = 0, height_ = 0, samples_ = 0;
   unsigned msaaFbo_ = 0, msaaColor_ = 0, resolveFbo_ = 0, resolveColor_ = 0;
   enum class DirectCopy { untried, supported, unsupported };
-  mutable DirectCopy directCopy_ = DirectCopy::untried;  // copyTo: can one blit resolve into the destination?
+  // WebGL2 (OpenGL ES 3.0) refuses every multisampled blit into another rectangle or format, so the
+  // browser build starts at resolve-then-copy, without a refused attempt on the page's console.
+#ifdef __EMSCRIPTEN__
+  static constexpr DirectCopy kFirstDirectCopy = DirectCopy::unsupported;
+#else
+  static constexpr DirectCopy kFirstDirectCopy = DirectCopy::untried;
+#endif
+  mutable DirectCopy directCopy_ = kFirstDirectCopy;  // copyTo: can one blit resolve into the destination?
   mutable unsigned directCopyDestination_ = 0;          // ... the framebuffer directCopy_ was tried on
 };
 

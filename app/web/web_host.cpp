@@ -2,10 +2,13 @@
 // (emscripten's built-in GLFW, a WebGL2 context), and the browser calls one frame per display
 // refresh through emscripten_set_main_loop. Each frame is window_frame.hpp's (WindowFrames), the
 // same as the desktop window's.
+// Without WebGL2 the page shows the catalogue's one sentence (error_no_webgl2) in its language.
 // It does NOT: draw anything itself, read input scripts, take screenshots (F12) or benchmarks, or
 // run the headless path (OSMesa is not in the browser: runHeadless answers with one line).
 #include "gui/app_host.hpp"
 #include "gui/window_frame.hpp"
+
+#include "text/catalogue.hpp"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -13,6 +16,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -60,7 +64,11 @@ HostResult runWindowed(AppState& state, const AppOptions& options) {
   // The session is never freed: the page keeps running frames after this function has returned.
   auto* web = new WebSession(std::move(state));
   web->window = glfwCreateWindow(options.width, options.height, "skewlab", nullptr, nullptr);
-  if (web->window == nullptr) return {1, "cannot create a WebGL2 context (" + g_glfwError + ")"};
+  if (web->window == nullptr) {
+    // No WebGL2 (or WebGL turned off): one sentence in the page's language, shown by shell.html.
+    std::fprintf(stderr, "%s\n", text::tr(text::TextId::error_no_webgl2, web->state.language));
+    return {1, {}};
+  }
   glfwMakeContextCurrent(web->window);
   WindowFrames::CreateResult created = WindowFrames::create(web->window, web->state, options);
   if (!created.frames) return {1, created.error};
