@@ -62,7 +62,7 @@ TEST_CASE("world --json prints exactly the numbers core computes, at full float 
   }
 }
 
-TEST_CASE("world --json: abc's B translation is (4,2,0) in both modes; skewed under chain only") {
+TEST_CASE("world --json: abc's B translation is (4,2,0) in both modes, skewed under chain only") {
   const auto chain = nodeNamed(parseJson(runSkewlab("world --scene abc --mode chain --json")), "B");
   const auto trs = nodeNamed(parseJson(runSkewlab("world --scene abc --mode trs --json")), "B");
   for (const auto* b : {&chain, &trs}) {
@@ -280,7 +280,7 @@ TEST_CASE("help: usage line, the command's prose, one line per flag from its def
   CHECK(runSkewlab("decompose --help").out.find("MATRIX") != std::string::npos);
 }
 
-TEST_CASE("world --sweep: decompose swaps B's long side past 45 deg; decompose-temporal does not") {
+TEST_CASE("world --sweep: decompose swaps B's long side past 45 deg, decompose-temporal does not") {
   // chain: X = diag(2,1,1) Rz(t) = Q S with Q = Rz(t), S = Rz(-t) diag(2,1,1) Rz(t). Identity snuggle
   // picks U = Rz(-t), k = (2,1,1) while t < 45 and U = Rz(90 - t), k = (1,2,1) past it, so the shear-free
   // rebuild R diag(k) has axis lengths (2,1) and then (1,2). The temporal policy keeps following its

@@ -47,7 +47,7 @@ TEST_CASE("double-double: products and quotients of random doubles round-trip to
   }
 }
 
-TEST_CASE("long double division near 1 in this build (reported; checked where long double is x87)") {
+TEST_CASE("long double division near 1 in this build (reported, checked where long double is x87)") {
   volatile long double one = 1.0L;
   const long double a = one - std::ldexp(1.0L, -(std::numeric_limits<long double>::digits));
   const long double q = one / a;

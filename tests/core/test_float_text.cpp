@@ -69,7 +69,7 @@ TEST_CASE("shortestDecimal and its printf route: read back as the same float, ke
 }
 
 #if !defined(__EMSCRIPTEN__)
-TEST_CASE("the printf route gives std::to_chars's decimal (two routes to one decimal; the web build uses it)") {
+TEST_CASE("the printf route gives std::to_chars's decimal (two routes to one decimal, the web build uses it)") {
   int differ = 0, checked = 0;
   for (const float f : sampleFloats()) {
     char buf[32];

@@ -341,7 +341,7 @@ TEST_CASE("a node's inherit travels with the node through reparent and removeSub
   CHECK(h[0].inherit == "fbx-rrss");
 }
 
-TEST_CASE("a node's inherit must be a policy the scene's policy accepts; the error names both") {
+TEST_CASE("a node's inherit must be a policy the scene's policy accepts, the error names both") {
   const std::string head = R"({"format": "skewlab-scene", "version": 1, )";
   struct Case {
     std::string what, text, expected;

@@ -92,7 +92,7 @@ TEST_CASE("directEigen: known values") {
   }
 }
 
-TEST_CASE("directEigen: non-finite input is rejected; spectralDecompose then answers as Jacobi does") {
+TEST_CASE("directEigen: non-finite input is rejected, spectralDecompose then answers as Jacobi does") {
   Mat3<float> s(1.0f);
   s[1][1] = std::numeric_limits<float>::quiet_NaN();
   const DirectEigenResult<float> r = directEigen(s);

@@ -58,7 +58,7 @@ TEST_CASE("catalogue: keys are unique and no row is empty") {
   }
 }
 
-TEST_CASE("app evaluation: node inherit applied when the policy accepts it, ignored otherwise; compare all is core's") {
+TEST_CASE("app evaluation: node inherit applied when the policy accepts it, ignored otherwise, compare all is core's") {
   using namespace skewlab;
   Scene abc = *makePreset("abc");
   abc.hierarchy[1].inherit = "fbx-rrs";  // B

@@ -23,3 +23,8 @@ add_test(NAME packages.test_labels_are_folders
   COMMAND ${SKEWLAB_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_labels.py --ctest ${CMAKE_CTEST_COMMAND}
           --build-dir ${CMAKE_BINARY_DIR} --source-dir ${PROJECT_SOURCE_DIR} --self packages.test_labels_are_folders)
 set_tests_properties(packages.test_labels_are_folders PROPERTIES LABELS packages)
+
+# Every doctest case name is whole in CTest: a ';' would split it into tests that run nothing.
+add_test(NAME packages.test_names_are_whole
+  COMMAND ${SKEWLAB_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_names.py --source-dir ${PROJECT_SOURCE_DIR})
+set_tests_properties(packages.test_names_are_whole PROPERTIES LABELS packages)

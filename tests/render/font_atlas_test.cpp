@@ -35,7 +35,7 @@ struct Layer {
 
 }  // namespace
 
-TEST_CASE("font atlas: English with Latin names loads no CJK glyph; Chinese adds them; names add theirs") {
+TEST_CASE("font atlas: English with Latin names loads no CJK glyph, Chinese adds them, names add theirs") {
   if (!render::chineseFontAvailable()) {
     MESSAGE("fonts-wqy-microhei is not installed: skipped");
     return;
