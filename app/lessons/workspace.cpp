@@ -26,6 +26,12 @@ void initWorkspace(Workspace& w, Scene scene) {
   w.selected = w.scene.hierarchy.empty() ? kNoParent : std::min<NodeIndex>(1, w.scene.hierarchy.size() - 1);
 }
 
+Workspace makeWorkspace(Scene scene) {
+  Workspace w;
+  initWorkspace(w, std::move(scene));
+  return w;
+}
+
 std::vector<std::string> appliedInherits(const Hierarchy& h, std::string_view policy) {
   std::vector<std::string> out;
   for (const Hierarchy::Node& n : h.nodes())

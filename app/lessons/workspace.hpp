@@ -98,6 +98,9 @@ const S& stateOf(const Workspace& w) {
 /// comparison, node 1 (or the only node) selected, every lesson at its start.
 void initWorkspace(Workspace& w, Scene scene);
 
+/// A new workspace showing `scene` (initWorkspace), not yet evaluated.
+Workspace makeWorkspace(Scene scene);
+
 /// Brings the world matrices under the policies, the selection's decomposition and every lesson's
 /// results (each row's evaluate) up to date; core does the math. Cheap when nothing changed.
 /// Recreates policy objects when their names changed. Call it after every edit.

@@ -21,13 +21,6 @@
 using namespace skewlab;
 using namespace skewlab::lessons;
 
-namespace {
-Workspace workspaceOf(Scene scene) {
-  Workspace w;
-  initWorkspace(w, std::move(scene));
-  return w;
-}
-}  // namespace
 
 TEST_CASE("lesson registry: every row is complete, ids are unique and find themselves") {
   const auto all = allLessons();
@@ -115,7 +108,7 @@ TEST_CASE("Snuggle tab: known rows (the issue's candidate #8 is yxz with ---)") 
 TEST_CASE("factor-chain lesson: the view's caption and chain line show core's step at fractional t") {
   // Core's factorChainFrame: at lesson time t the transition under way is step ceil(t) (at least 1),
   // so t = 2.5 is half-way to S ("step 3/5: U·K·Uᵀ = S"), 4.999 almost at M and 5 at M.
-  Workspace state = workspaceOf(*makePreset("abc"));
+  Workspace state = makeWorkspace(*makePreset("abc"));
   REQUIRE(openLesson(state, "factor-chain"));
   evaluate(state);
   REQUIRE(state.selection.valid);
@@ -141,7 +134,7 @@ TEST_CASE("factor-chain lesson: the view's caption and chain line show core's st
   }
 }
 TEST_CASE("Snuggle lesson: the previous-frame reference is core's TemporalSnuggle, gone after a not_finite result") {
-  Workspace state = workspaceOf(*makePreset("abc"));
+  Workspace state = makeWorkspace(*makePreset("abc"));
   lessons::stateOf<lessons::SnuggleState>(state).previousFrameReference = true;
   evaluate(state);
   REQUIRE((lessons::stateOf<lessons::SnuggleState>(state).snuggled.status != DecomposeStatus::not_finite));

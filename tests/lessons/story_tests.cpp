@@ -28,12 +28,6 @@ using namespace skewlab::lessons;
 
 namespace {
 
-Workspace workspaceOf(Scene scene) {
-  Workspace w;
-  initWorkspace(w, std::move(scene));
-  return w;
-}
-
 std::string keyOf(text::TextId id) { return std::string(text::catalogueRows()[static_cast<std::size_t>(id)].key); }
 
 int stepIndex(std::string_view id) {
@@ -45,7 +39,7 @@ int stepIndex(std::string_view id) {
 }
 
 Workspace storyAt(std::string_view id) {
-  Workspace state = workspaceOf(*makePreset("abc"));
+  Workspace state = makeWorkspace(*makePreset("abc"));
   state.lesson = "story";
   applyStoryStep(state, stepIndex(id));
   return state;
@@ -250,7 +244,7 @@ TEST_CASE("story: motions loop, pause, and follow the slider") {
 }
 
 TEST_CASE("story: leaving the story puts the teacher's document back, unsaved changes included") {
-  Workspace state = workspaceOf(*makePreset("deep"));
+  Workspace state = makeWorkspace(*makePreset("deep"));
   state.scene.hierarchy[2].local.position.x = 7.0f;  // an unsaved edit
   state.dirty = true;
   state.selected = 3;
@@ -272,7 +266,7 @@ TEST_CASE("story: leaving the story puts the teacher's document back, unsaved ch
 }
 
 TEST_CASE("story: quitting from presenter mode over unsaved work asks about that work") {
-  Workspace state = workspaceOf(*makePreset("deep"));
+  Workspace state = makeWorkspace(*makePreset("deep"));
   state.dirty = true;
   lessons::stateOf<lessons::StoryState>(state).presenting = true;
   state.lesson = "story";
@@ -283,7 +277,7 @@ TEST_CASE("story: quitting from presenter mode over unsaved work asks about that
   CHECK(state.scene.name == "deep");
   CHECK(state.dirty);
 
-  Workspace clean = workspaceOf(*makePreset("deep"));
+  Workspace clean = makeWorkspace(*makePreset("deep"));
   lessons::stateOf<lessons::StoryState>(clean).presenting = true;
   clean.lesson = "story";
   applyStoryStep(clean, 0);
