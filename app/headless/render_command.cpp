@@ -274,17 +274,15 @@ struct LessonSource {
   lessons::Workspace workspace;
   float duration = 0.0f;  // lesson time of one pass (0: a still)
 
-  /// The frame at lesson time t: the lesson's own headless frame, else its view.
-  std::vector<render::FrameDesc> frameAt(float t) {
+  /// The lesson at time t: its own headless frame (nothing more to frame), else its view (panels
+  /// and the frames its camera must also fit).
+  lessons::LessonView viewAt(float t) {
     if (lesson->motion.seek != nullptr) lesson->motion.seek(workspace, t);
     lessons::evaluate(workspace);
-    if (lesson->motion.describeFrame != nullptr) return lesson->motion.describeFrame(workspace, t);
-    return lessons::describeCurrentView(workspace).panels;
+    if (lesson->motion.describeFrame != nullptr) return {lesson->motion.describeFrame(workspace, t), {}};
+    return lessons::describeCurrentView(workspace);
   }
-  /// The frames the camera must also fit at t (held still over the sequence).
-  std::vector<render::FrameDesc> framingAt() const {
-    return lesson->motion.describeFrame != nullptr ? std::vector<render::FrameDesc>{} : lessons::describeCurrentView(workspace).framing;
-  }
+  std::vector<render::FrameDesc> frameAt(float t) { return viewAt(t).panels; }
 };
 
 LessonSource openLessonSource(Scene scene, const RenderRequest& o) {
@@ -307,21 +305,34 @@ LessonSource openLessonSource(Scene scene, const RenderRequest& o) {
   return s;
 }
 
-/// The lesson's frames: one at --at T, else --frames N spread over one pass (default 61, or one per
-/// step of a discrete lesson; a still lesson: one frame).
-Frames lessonFrames(LessonSource& s, const RenderRequest& o) {
+/// A lesson's sequence, and how many entries at its end only widen the shared framing.
+struct LessonSequence {
   Frames frames;
-  if (o.at) return {s.frameAt(static_cast<float>(*o.at))};
+  std::size_t framingFrames = 0;
+};
+
+/// The lesson's frames: one at --at T, else --frames N spread over one pass (default 61, or one per
+/// step of a discrete lesson; a still lesson: one frame). The views' framing, gathered over the
+/// pass, is one extra entry that writeFrames drops after sharing the framing.
+LessonSequence lessonFrames(LessonSource& s, const RenderRequest& o) {
+  LessonSequence out;
+  if (o.at) {
+    out.frames.push_back(s.frameAt(static_cast<float>(*o.at)));
+    return out;
+  }
   const int steps = static_cast<int>(s.duration + 0.5f) + 1;
   const int count = s.duration > 0.0f ? o.frames.value_or(s.lesson->motion.discrete ? steps : kDefaultLessonFrames) : 1;
   std::vector<render::FrameDesc> framing;
   for (int i = 0; i < count; ++i) {
-    const float t = count == 1 ? 0.0f : s.duration * float(i) / float(count - 1);
-    frames.push_back(s.frameAt(t));
-    for (render::FrameDesc& f : s.framingAt()) framing.push_back(std::move(f));
+    lessons::LessonView view = s.viewAt(count == 1 ? 0.0f : s.duration * float(i) / float(count - 1));
+    out.frames.push_back(std::move(view.panels));
+    for (render::FrameDesc& f : view.framing) framing.push_back(std::move(f));
   }
-  if (!framing.empty()) frames.push_back(std::move(framing));  // shared framing only; dropped below
-  return frames;
+  if (!framing.empty()) {
+    out.frames.push_back(std::move(framing));
+    out.framingFrames = 1;
+  }
+  return out;
 }
 
 // ---- Handouts: every source as one page per language.
@@ -492,12 +503,8 @@ int renderLesson(Scene scene, const RenderRequest& o) {
     return writeHandoutPages(pages, o);
   }
   LessonSource s = openLessonSource(std::move(scene), o);
-  Frames frames = lessonFrames(s, o);
-  const std::size_t framing = !o.at && frames.size() > 1 && s.lesson->motion.describeFrame == nullptr &&
-                                      !s.framingAt().empty()
-                                  ? 1
-                                  : 0;
-  return writeFrames(std::move(frames), o, framing);
+  LessonSequence sequence = lessonFrames(s, o);
+  return writeFrames(std::move(sequence.frames), o, sequence.framingFrames);
 }
 
 int renderScene(const Scene& scene, const RenderRequest& o) {
