@@ -17,7 +17,7 @@ if(NOT EMSCRIPTEN)  # under emscripten: cmake/web_system_headers.cmake
 endif()
 add_library(skewlab_cli STATIC ${SKEWLAB_CLI_SOURCES})
 target_include_directories(skewlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(skewlab_cli PUBLIC skewlab::core skewlab_gltf nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(skewlab_cli PUBLIC skewlab::core skewlab_gltf nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11)
 skewlab_warnings(skewlab_cli)
 
 add_subdirectory(text)

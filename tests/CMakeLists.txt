@@ -25,6 +25,17 @@ else()
   find_program(SKEWLAB_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 endif()
 
+# doctest's runner, compiled once (tests/support/doctest_main.cpp) and linked by every doctest
+# executable instead of each test file carrying its own copy of the framework's implementation.
+add_library(skewlab_doctest_main STATIC support/doctest_main.cpp)
+target_link_libraries(skewlab_doctest_main PUBLIC doctest::doctest)
+target_compile_features(skewlab_doctest_main PUBLIC cxx_std_20)
+skewlab_warnings(skewlab_doctest_main)
+if(EMSCRIPTEN)
+  # node's stdout counts as a terminal: no colour codes in the test list that discovery parses.
+  target_compile_definitions(skewlab_doctest_main PRIVATE DOCTEST_CONFIG_COLORS_NONE)
+endif()
+
 add_subdirectory(core)
 if(EMSCRIPTEN)
   return()  # preset web: core's suite only

@@ -2,6 +2,8 @@
 
 #include "cli/args.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <iostream>
@@ -122,6 +124,8 @@ CLI::Option* Parser::addPositional(const std::string& name, std::optional<std::s
 }
 
 std::string Parser::help() const { return app_->help(); }
+
+const CLI::Option* Parser::option(const std::string& flag) const { return app_->get_option_no_throw(flag); }
 
 bool Parser::parse(std::vector<std::string> args) {
   const auto end = std::find(args.begin(), args.end(), "--");

@@ -18,7 +18,7 @@
 // What it does NOT do: print errors or choose exit codes (cli::runMappingErrors does), use
 // CLI11's required/excludes/needs/validators (their messages are CLI11's), read config files or
 // environment variables, accept abbreviations of long flags, or dispatch subcommands (commands.cpp).
-#include <CLI/CLI.hpp>
+// CLI11 itself is parser.cpp's alone: commands hold its options as opaque handles.
 
 #include <functional>
 #include <initializer_list>
@@ -26,6 +26,11 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+namespace CLI {
+class App;
+class Option;
+}  // namespace CLI
 
 namespace skewlab::cli {
 
@@ -68,7 +73,9 @@ class Parser {
   /// The generated help text.
   std::string help() const;
 
-  CLI::App& app() { return *app_; }
+  /// The option defined for `flag` ("--scene"), e.g. by a shared helper such as addSceneOptions;
+  /// nullptr when none is.
+  const CLI::Option* option(const std::string& flag) const;
 
  private:
   std::unique_ptr<CLI::App> app_;

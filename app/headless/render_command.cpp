@@ -69,7 +69,7 @@ bool parse(std::vector<std::string> args, RenderRequest& o, std::span<const Host
   std::vector<std::pair<std::string, const CLI::Option*>> flags;
   const auto note = [&](const std::string& flag, const CLI::Option* option) { flags.emplace_back(flag, option); };
   cli::addSceneOptions(parser, scene, cli::kSceneFlag | cli::kModeFlag | cli::kSetFlag | cli::kSweepFlag);
-  for (const char* flag : {"--scene", "--mode", "--set", "--sweep"}) note(flag, parser.app().get_option(flag));
+  for (const char* flag : {"--scene", "--mode", "--set", "--sweep"}) note(flag, parser.option(flag));
   note("--compare", parser.addValue(
                         "--compare",
                         [&](const std::string& v) {

@@ -47,13 +47,28 @@ constexpr int kKernelLanes = kAvx512Lanes;
 constexpr int kRegs = kKernelLanes / 16;
 static_assert(kKernelLanes % 16 == 0 && kKernelLanes <= kMaxLanes);
 
+// The two registers are named members, not an array: every V operation is inlined into the kernel,
+// and each array subscript there would carry its own UBSan pointer-overflow and object-size check,
+// thousands of them, which the sanitizer build's optimiser then has to wade through.
 struct V {
-  __m512 r[kRegs];
+  __m512 lo, hi;
 };
+static_assert(kRegs == 2);
+// Register i (0 or 1, a constant wherever it is used) of v.
+SKEWLAB_SIMD __m512 part(V v, int i) { return i == 0 ? v.lo : v.hi; }
+SKEWLAB_SIMD void setPart(V& v, int i, __m512 x) { (i == 0 ? v.lo : v.hi) = x; }
 
-#define SKEWLAB_LANEWISE(expr)                     \
-  V out;                                           \
-  for (int i = 0; i < kRegs; ++i) out.r[i] = expr; \
+// out = expr for each register i of the result.
+#define SKEWLAB_LANEWISE(expr)              \
+  V out;                                    \
+  {                                         \
+    [[maybe_unused]] constexpr int i = 0;   \
+    out.lo = expr;                          \
+  }                                         \
+  {                                         \
+    [[maybe_unused]] constexpr int i = 1;   \
+    out.hi = expr;                          \
+  }                                         \
   return out
 
 SKEWLAB_SIMD __m512 laneMask(__mmask16 k) { return _mm512_castsi512_ps(_mm512_movm_epi32(k)); }
@@ -62,48 +77,48 @@ SKEWLAB_SIMD __mmask16 bitMask(__m512 m) { return _mm512_movepi32_mask(_mm512_ca
 SKEWLAB_SIMD V splat(float x) { SKEWLAB_LANEWISE(_mm512_set1_ps(x)); }
 SKEWLAB_SIMD V zero() { SKEWLAB_LANEWISE(_mm512_setzero_ps()); }
 SKEWLAB_SIMD V allOnes() { SKEWLAB_LANEWISE(_mm512_castsi512_ps(_mm512_set1_epi32(-1))); }
-SKEWLAB_SIMD V operator+(V a, V b) { SKEWLAB_LANEWISE(_mm512_add_ps(a.r[i], b.r[i])); }
-SKEWLAB_SIMD V operator-(V a, V b) { SKEWLAB_LANEWISE(_mm512_sub_ps(a.r[i], b.r[i])); }
-SKEWLAB_SIMD V operator*(V a, V b) { SKEWLAB_LANEWISE(_mm512_mul_ps(a.r[i], b.r[i])); }
-SKEWLAB_SIMD V operator/(V a, V b) { SKEWLAB_LANEWISE(_mm512_div_ps(a.r[i], b.r[i])); }
-SKEWLAB_SIMD V operator&(V a, V b) { SKEWLAB_LANEWISE(_mm512_and_ps(a.r[i], b.r[i])); }
-SKEWLAB_SIMD V operator|(V a, V b) { SKEWLAB_LANEWISE(_mm512_or_ps(a.r[i], b.r[i])); }
-SKEWLAB_SIMD V andNot(V mask, V b) { SKEWLAB_LANEWISE(_mm512_andnot_ps(mask.r[i], b.r[i])); }  // ~mask & b
-SKEWLAB_SIMD V fmadd(V a, V b, V c) { SKEWLAB_LANEWISE(_mm512_fmadd_ps(a.r[i], b.r[i], c.r[i])); }  // a b + c
-SKEWLAB_SIMD V fmsub(V a, V b, V c) { SKEWLAB_LANEWISE(_mm512_fmsub_ps(a.r[i], b.r[i], c.r[i])); }  // a b - c
-SKEWLAB_SIMD V sqrt(V a) { SKEWLAB_LANEWISE(_mm512_sqrt_ps(a.r[i])); }
-SKEWLAB_SIMD V maxV(V a, V b) { SKEWLAB_LANEWISE(_mm512_max_ps(a.r[i], b.r[i])); }
-SKEWLAB_SIMD V absV(V a) { SKEWLAB_LANEWISE(_mm512_andnot_ps(_mm512_set1_ps(-0.0f), a.r[i])); }
-SKEWLAB_SIMD V select(V mask, V ifTrue, V ifFalse) { SKEWLAB_LANEWISE(_mm512_mask_blend_ps(bitMask(mask.r[i]), ifFalse.r[i], ifTrue.r[i])); }
-SKEWLAB_SIMD V lessEq(V a, V b) { SKEWLAB_LANEWISE(laneMask(_mm512_cmp_ps_mask(a.r[i], b.r[i], _CMP_LE_OQ))); }
-SKEWLAB_SIMD V greater(V a, V b) { SKEWLAB_LANEWISE(laneMask(_mm512_cmp_ps_mask(a.r[i], b.r[i], _CMP_GT_OQ))); }
-SKEWLAB_SIMD V greaterEq(V a, V b) { SKEWLAB_LANEWISE(laneMask(_mm512_cmp_ps_mask(a.r[i], b.r[i], _CMP_GE_OQ))); }
-SKEWLAB_SIMD V less(V a, V b) { SKEWLAB_LANEWISE(laneMask(_mm512_cmp_ps_mask(a.r[i], b.r[i], _CMP_LT_OQ))); }
-SKEWLAB_SIMD V equal(V a, V b) { SKEWLAB_LANEWISE(laneMask(_mm512_cmp_ps_mask(a.r[i], b.r[i], _CMP_EQ_OQ))); }
-SKEWLAB_SIMD V signBit(V a) { SKEWLAB_LANEWISE(_mm512_and_ps(_mm512_set1_ps(-0.0f), a.r[i])); }
+SKEWLAB_SIMD V operator+(V a, V b) { SKEWLAB_LANEWISE(_mm512_add_ps(part(a, i), part(b, i))); }
+SKEWLAB_SIMD V operator-(V a, V b) { SKEWLAB_LANEWISE(_mm512_sub_ps(part(a, i), part(b, i))); }
+SKEWLAB_SIMD V operator*(V a, V b) { SKEWLAB_LANEWISE(_mm512_mul_ps(part(a, i), part(b, i))); }
+SKEWLAB_SIMD V operator/(V a, V b) { SKEWLAB_LANEWISE(_mm512_div_ps(part(a, i), part(b, i))); }
+SKEWLAB_SIMD V operator&(V a, V b) { SKEWLAB_LANEWISE(_mm512_and_ps(part(a, i), part(b, i))); }
+SKEWLAB_SIMD V operator|(V a, V b) { SKEWLAB_LANEWISE(_mm512_or_ps(part(a, i), part(b, i))); }
+SKEWLAB_SIMD V andNot(V mask, V b) { SKEWLAB_LANEWISE(_mm512_andnot_ps(part(mask, i), part(b, i))); }  // ~mask & b
+SKEWLAB_SIMD V fmadd(V a, V b, V c) { SKEWLAB_LANEWISE(_mm512_fmadd_ps(part(a, i), part(b, i), part(c, i))); }  // a b + c
+SKEWLAB_SIMD V fmsub(V a, V b, V c) { SKEWLAB_LANEWISE(_mm512_fmsub_ps(part(a, i), part(b, i), part(c, i))); }  // a b - c
+SKEWLAB_SIMD V sqrt(V a) { SKEWLAB_LANEWISE(_mm512_sqrt_ps(part(a, i))); }
+SKEWLAB_SIMD V maxV(V a, V b) { SKEWLAB_LANEWISE(_mm512_max_ps(part(a, i), part(b, i))); }
+SKEWLAB_SIMD V absV(V a) { SKEWLAB_LANEWISE(_mm512_andnot_ps(_mm512_set1_ps(-0.0f), part(a, i))); }
+SKEWLAB_SIMD V select(V mask, V ifTrue, V ifFalse) { SKEWLAB_LANEWISE(_mm512_mask_blend_ps(bitMask(part(mask, i)), part(ifFalse, i), part(ifTrue, i))); }
+SKEWLAB_SIMD V lessEq(V a, V b) { SKEWLAB_LANEWISE(laneMask(_mm512_cmp_ps_mask(part(a, i), part(b, i), _CMP_LE_OQ))); }
+SKEWLAB_SIMD V greater(V a, V b) { SKEWLAB_LANEWISE(laneMask(_mm512_cmp_ps_mask(part(a, i), part(b, i), _CMP_GT_OQ))); }
+SKEWLAB_SIMD V greaterEq(V a, V b) { SKEWLAB_LANEWISE(laneMask(_mm512_cmp_ps_mask(part(a, i), part(b, i), _CMP_GE_OQ))); }
+SKEWLAB_SIMD V less(V a, V b) { SKEWLAB_LANEWISE(laneMask(_mm512_cmp_ps_mask(part(a, i), part(b, i), _CMP_LT_OQ))); }
+SKEWLAB_SIMD V equal(V a, V b) { SKEWLAB_LANEWISE(laneMask(_mm512_cmp_ps_mask(part(a, i), part(b, i), _CMP_EQ_OQ))); }
+SKEWLAB_SIMD V signBit(V a) { SKEWLAB_LANEWISE(_mm512_and_ps(_mm512_set1_ps(-0.0f), part(a, i))); }
 SKEWLAB_SIMD unsigned laneBits(V m) {
   unsigned bits = 0;
-  for (int i = 0; i < kRegs; ++i) bits |= static_cast<unsigned>(bitMask(m.r[i])) << (16 * i);
+  for (int i = 0; i < kRegs; ++i) bits |= static_cast<unsigned>(bitMask(part(m, i))) << (16 * i);
   return bits;
 }
 SKEWLAB_SIMD V load(const float* p) { SKEWLAB_LANEWISE(_mm512_load_ps(p + 16 * i)); }
 SKEWLAB_SIMD void store(float* p, V v) {
-  for (int i = 0; i < kRegs; ++i) _mm512_store_ps(p + 16 * i, v.r[i]);
+  for (int i = 0; i < kRegs; ++i) _mm512_store_ps(p + 16 * i, part(v, i));
 }
 SKEWLAB_SIMD void storeInt(int* p, V v) {
-  for (int i = 0; i < kRegs; ++i) _mm512_storeu_si512(p + 16 * i, _mm512_cvtps_epi32(v.r[i]));
+  for (int i = 0; i < kRegs; ++i) _mm512_storeu_si512(p + 16 * i, _mm512_cvtps_epi32(part(v, i)));
 }
 
 // 2^-e and 2^e for the frexp exponent e of x (x = m 2^e, m in [0.5, 1)), for normal positive x whose
 // exponent field E satisfies 1 <= E <= 252 (so that both powers are normal floats): e = E - 126.
 SKEWLAB_SIMD void powersOfTwo(V x, V& down, V& up, V& valid) {
   for (int i = 0; i < kRegs; ++i) {
-    const __m512i biased = _mm512_srli_epi32(_mm512_castps_si512(x.r[i]), 23);  // x >= 0: no sign bit
-    valid.r[i] = laneMask(_mm512_cmpgt_epi32_mask(biased, _mm512_setzero_si512()) &
-                          _mm512_cmpgt_epi32_mask(_mm512_set1_epi32(253), biased));
+    const __m512i biased = _mm512_srli_epi32(_mm512_castps_si512(part(x, i)), 23);  // x >= 0: no sign bit
+    setPart(valid, i, laneMask(_mm512_cmpgt_epi32_mask(biased, _mm512_setzero_si512()) &
+                          _mm512_cmpgt_epi32_mask(_mm512_set1_epi32(253), biased)));
     // 2^-e has exponent field 127 - e = 253 - E; 2^e has 127 + e = E + 1.
-    down.r[i] = _mm512_castsi512_ps(_mm512_slli_epi32(_mm512_sub_epi32(_mm512_set1_epi32(253), biased), 23));
-    up.r[i] = _mm512_castsi512_ps(_mm512_slli_epi32(_mm512_add_epi32(biased, _mm512_set1_epi32(1)), 23));
+    setPart(down, i, _mm512_castsi512_ps(_mm512_slli_epi32(_mm512_sub_epi32(_mm512_set1_epi32(253), biased), 23)));
+    setPart(up, i, _mm512_castsi512_ps(_mm512_slli_epi32(_mm512_add_epi32(biased, _mm512_set1_epi32(1)), 23)));
   }
 }
 

@@ -1,8 +1,8 @@
 # The skewlab executable driven from the outside: output formats, exit codes, error lines; and
 # the CLI's shared parsing (skewlab_cli: sizes, exit-code mapping) tested as a library.
 file(GLOB SKEWLAB_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(skewlab_cli_tests ${SKEWLAB_CLI_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/../core/main.cpp)
-target_link_libraries(skewlab_cli_tests PRIVATE skewlab_cli skewlab_lessons skewlab::core doctest::doctest nlohmann_json::nlohmann_json)
+add_executable(skewlab_cli_tests ${SKEWLAB_CLI_TEST_SOURCES})
+target_link_libraries(skewlab_cli_tests PRIVATE skewlab_cli skewlab_lessons skewlab::core skewlab_doctest_main nlohmann_json::nlohmann_json)
 target_include_directories(skewlab_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 target_compile_definitions(skewlab_cli_tests PRIVATE SKEWLAB_EXE="$<TARGET_FILE:skewlab>" SKEWLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(skewlab_cli_tests skewlab)

@@ -8,7 +8,7 @@
 # against core's candidate matrices, the catalogue's pseudo-locale, the factor-chain view's caption,
 # the story's steps and narrations against core (doctest). The catalogue itself is tests/text's.
 add_executable(skewlab_gui_unit_tests gui_unit_tests.cpp)
-target_link_libraries(skewlab_gui_unit_tests PRIVATE skewlab_gui doctest::doctest)
+target_link_libraries(skewlab_gui_unit_tests PRIVATE skewlab_gui skewlab_doctest_main)
 skewlab_warnings(skewlab_gui_unit_tests)
 doctest_discover_tests(skewlab_gui_unit_tests TEST_PREFIX "gui.unit: " PROPERTIES LABELS gui)
 
@@ -31,7 +31,7 @@ endif()
 # own CTest test, checked on the dumped state and against core's own evaluation. The lesson ids come
 # from the registry (skewlab_gui). Xvfb cases print "SKIPPED:" (CTest: skipped) without xvfb-run.
 add_executable(skewlab_gui_scenario_tests scenario_tests.cpp)
-target_link_libraries(skewlab_gui_scenario_tests PRIVATE skewlab_gui doctest::doctest nlohmann_json::nlohmann_json)
+target_link_libraries(skewlab_gui_scenario_tests PRIVATE skewlab_gui skewlab_doctest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(skewlab_gui_scenario_tests PRIVATE
   SKEWLAB_APP_EXE="$<TARGET_FILE:skewlab_gui_dev>"
   SKEWLAB_GUI_TEXT_CHECK="$<TARGET_FILE:skewlab_gui_text_check>"

@@ -1,7 +1,6 @@
 // Unit tests of the app's data behind the panels (no window, no GL): the lesson registry, the
 // Snuggle tab's row model against core's candidate matrices, the catalogue's pseudo-locale, and the
 // evaluation behind the view (per-node inherit, compare all) against core's policies.
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include "gui/app_state.hpp"

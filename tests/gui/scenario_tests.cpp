@@ -6,7 +6,6 @@
 // lesson registry, not from --help. Each TEST_CASE is its own CTest test (doctest_discover_tests).
 //   render.app_abc_golden / render.app_abc_zh_golden: the whole UI against screenshots/app-abc*.png;
 //   SKEWLAB_BLESS set: bless it (cmake --build <dir> --target bless-goldens blesses every golden).
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include "gui/lessons/lesson.hpp"

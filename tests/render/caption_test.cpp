@@ -1,6 +1,5 @@
 // The view's words (label: render): the one factor-chain caption builder that the app and
 // `skewlab render` share, and the catalogue phrases (text/phrase.hpp) the render rows are filled by.
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include "render/describe_scene.hpp"

@@ -1,7 +1,6 @@
 // The font atlas and the two languages (render/imgui_layer): CJK glyphs are merged only when a frame
 // needs them, Chinese brings the catalogue's characters and the common set, CJK node names are added in
 // either language, and a missing CJK font is reported (chineseAvailable false) instead of drawing boxes.
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include "headless/osmesa_context.hpp"
 #include "render/imgui_layer.hpp"
 

@@ -6,7 +6,6 @@
 // with, frames are byte-identical). A failure writes <name>.actual.png and <name>.diff.png into the
 // build directory and names them. SKEWLAB_BLESS=1 blesses instead; every golden, these and
 // tests/gui's full-UI ones, is re-blessed by   cmake --build <dir> --target bless-goldens
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include "headless/demo_scenes.hpp"

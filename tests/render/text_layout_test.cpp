@@ -1,6 +1,5 @@
 // text_layout: the rules that keep the view's text readable (render/text_layout.hpp), checked
 // with DejaVu Sans Mono's metrics (every glyph advances 0.602 em), no GL.
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include "render/text_layout.hpp"
 
 #include <doctest/doctest.h>

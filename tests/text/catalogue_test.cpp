@@ -1,7 +1,6 @@
 // The catalogue's two languages: every key has English and Chinese, the Chinese rows are strings.def's
 // keys once each and in its order, both languages keep the same printf placeholders, tr() answers in
 // the current language, and the locale / --lang parser. (The pseudo-locale is tested in tests/gui.)
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include "text/catalogue.hpp"
 #include "text/columns.hpp"
 #include "text/phrase.hpp"

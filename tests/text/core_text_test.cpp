@@ -1,7 +1,6 @@
 // core_text_zh.def against core: every policy summary and family name core shows has exactly one
 // Chinese row, every row still matches a string core has, and coreText answers in the current
 // language (Chinese, English, and the pseudo-locale's catalogue / data marks).
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include "text/catalogue.hpp"
 
 #include <skewlab/policy.hpp>

@@ -1,7 +1,6 @@
 // text.number_format: the one formatter family (app/text/number_format.hpp) that the panels, the
 // view captions, the matrices lines and the CLI's reports print core's numbers with. A value that
 // reads as zero has no sign ("0.0°", never "-0.0°"); everything else is snprintf's text unchanged.
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include "test_support.hpp"
