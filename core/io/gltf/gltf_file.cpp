@@ -5,8 +5,11 @@
 
 #include <tiny_gltf.h>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <set>
 
@@ -59,6 +62,7 @@ std::string localMatrix(const tinygltf::Model& m, int i, GltfNode& out) {
   if (!n.translation.empty()) t.position = Vec3<double>(n.translation[0], n.translation[1], n.translation[2]);
   if (!n.rotation.empty()) t.rotation = Quat<double>(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);  // glTF: x y z w
   if (!n.scale.empty()) t.scale = Vec3<double>(n.scale[0], n.scale[1], n.scale[2]);
+  out.trs = t;
   out.local = toMatrix(t);
   return {};
 }
@@ -88,6 +92,150 @@ TransformT<float> hierarchyTransform(const tinygltf::Model& m, int i, GltfNode& 
     }
   node.shearDropped = norm > 0.0 ? std::sqrt(diff / norm) : 0.0;
   return t.cast<float>();
+}
+
+
+const char* typeName(int type) {
+  switch (type) {
+    case TINYGLTF_TYPE_SCALAR: return "SCALAR";
+    case TINYGLTF_TYPE_VEC2: return "VEC2";
+    case TINYGLTF_TYPE_VEC3: return "VEC3";
+    case TINYGLTF_TYPE_VEC4: return "VEC4";
+    case TINYGLTF_TYPE_MAT4: return "MAT4";
+    default: return "an unknown type";
+  }
+}
+
+/// Accessor `a` as `width` floats per element (glTF type `type`) appended to `out`, or an error.
+std::string readFloats(const tinygltf::Model& m, int a, int type, int width, std::vector<double>& out) {
+  if (a < 0 || a >= static_cast<int>(m.accessors.size()))
+    return "accessor " + std::to_string(a) + " does not exist (the file has " + std::to_string(m.accessors.size()) + ")";
+  const tinygltf::Accessor& acc = m.accessors[static_cast<std::size_t>(a)];
+  const std::string label = "accessor " + std::to_string(a);
+  if (acc.sparse.isSparse) return label + " is sparse, which skewlab does not read yet";
+  if (acc.type != type) return label + " is " + typeName(acc.type) + ", not " + typeName(type);
+  if (acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+    return label + " is not float (integer and normalised animation data is not read yet)";
+  if (acc.count < 1) return label + " has no elements";
+  if (acc.bufferView < 0 || acc.bufferView >= static_cast<int>(m.bufferViews.size()))
+    return label + " has no buffer view (" + std::to_string(acc.bufferView) + ")";
+  const tinygltf::BufferView& view = m.bufferViews[static_cast<std::size_t>(acc.bufferView)];
+  if (view.buffer < 0 || view.buffer >= static_cast<int>(m.buffers.size()))
+    return label + ": its buffer view names buffer " + std::to_string(view.buffer) + ", which does not exist";
+  const std::vector<unsigned char>& data = m.buffers[static_cast<std::size_t>(view.buffer)].data;
+  const std::size_t element = static_cast<std::size_t>(width) * sizeof(float);
+  const std::size_t stride = view.byteStride == 0 ? element : view.byteStride;
+  if (stride < element) return label + ": its buffer view's byteStride " + std::to_string(stride) + " is smaller than an element";
+  // Every bound below is checked before it is used in a sum, so no size_t arithmetic wraps.
+  if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
+    return label + ": its buffer view runs past its buffer (" + std::to_string(data.size()) + " bytes)";
+  if (acc.byteOffset > view.byteLength || element > view.byteLength - acc.byteOffset ||
+      acc.count - 1 > (view.byteLength - acc.byteOffset - element) / stride)
+    return label + " runs past its buffer view (" + std::to_string(acc.count) + " elements)";
+  const std::size_t begin = view.byteOffset + acc.byteOffset;
+  const std::size_t first = out.size();
+  out.resize(first + acc.count * static_cast<std::size_t>(width));
+  for (std::size_t k = 0; k < acc.count; ++k)
+    for (int c = 0; c < width; ++c) {
+      float v = 0.0f;
+      std::memcpy(&v, data.data() + begin + k * stride + static_cast<std::size_t>(c) * sizeof(float), sizeof v);
+      if (!std::isfinite(v)) return label + " holds a NaN or an infinity (element " + std::to_string(k) + ")";
+      out[first + k * static_cast<std::size_t>(width) + static_cast<std::size_t>(c)] = v;
+    }
+  return {};
+}
+
+/// The file's animations (TRS channels), or an error. `indexOf` maps a glTF node to the hierarchy.
+std::string readAnimations(const tinygltf::Model& m, const std::vector<NodeIndex>& indexOf, const std::vector<GltfNode>& nodes,
+                           GltfFile& file) {
+  for (std::size_t ai = 0; ai < m.animations.size(); ++ai) {
+    const tinygltf::Animation& src = m.animations[ai];
+    GltfAnimation anim;
+    anim.name = src.name.empty() ? "animation " + std::to_string(ai) : src.name;
+    const std::string where = "animation " + std::to_string(ai) + (src.name.empty() ? "" : " (\"" + src.name + "\")");
+    int skipped = 0;
+    for (std::size_t ci = 0; ci < src.channels.size(); ++ci) {
+      const tinygltf::AnimationChannel& ch = src.channels[ci];
+      const std::string label = where + ", channel " + std::to_string(ci);
+      GltfChannel out;
+      if (ch.target_path == "weights" || ch.target_node < 0) {
+        ++skipped;  // morph weights, or a target given by an extension
+        continue;
+      }
+      if (ch.target_path == "translation") out.path = GltfPath::translation;
+      else if (ch.target_path == "rotation") out.path = GltfPath::rotation;
+      else if (ch.target_path == "scale") out.path = GltfPath::scale;
+      else return label + ": unknown target path \"" + ch.target_path + "\"";
+      if (ch.target_node >= static_cast<int>(indexOf.size()))
+        return label + " targets node " + std::to_string(ch.target_node) + ", but the file has " + std::to_string(indexOf.size()) + " nodes";
+      out.node = indexOf[static_cast<std::size_t>(ch.target_node)];
+      if (nodes[static_cast<std::size_t>(out.node)].fromMatrix)
+        return label + " animates " + nodeLabel(m, ch.target_node) + ", which gives a matrix (glTF allows TRS only on animated nodes)";
+      if (ch.sampler < 0 || ch.sampler >= static_cast<int>(src.samplers.size()))
+        return label + " names sampler " + std::to_string(ch.sampler) + ", which does not exist";
+      const tinygltf::AnimationSampler& sampler = src.samplers[static_cast<std::size_t>(ch.sampler)];
+      if (sampler.interpolation.empty() || sampler.interpolation == "LINEAR") out.interpolation = GltfInterpolation::linear;
+      else if (sampler.interpolation == "STEP") out.interpolation = GltfInterpolation::step;
+      else if (sampler.interpolation == "CUBICSPLINE") out.interpolation = GltfInterpolation::cubicspline;
+      else return label + ": unknown interpolation \"" + sampler.interpolation + "\"";
+      if (std::string e = readFloats(m, sampler.input, TINYGLTF_TYPE_SCALAR, 1, out.times); !e.empty()) return label + " times: " + e;
+      for (std::size_t k = 1; k < out.times.size(); ++k)
+        if (!(out.times[k] > out.times[k - 1])) return label + ": key times do not increase (key " + std::to_string(k) + ")";
+      const bool rotation = out.path == GltfPath::rotation;
+      const int width = rotation ? 4 : 3;
+      if (std::string e = readFloats(m, sampler.output, rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3, width, out.values); !e.empty())
+        return label + " values: " + e;
+      const std::size_t perKey = out.interpolation == GltfInterpolation::cubicspline ? 3 : 1;
+      if (out.values.size() != out.times.size() * perKey * static_cast<std::size_t>(width))
+        return label + ": " + std::to_string(out.values.size() / static_cast<std::size_t>(width)) + " values for " +
+               std::to_string(out.times.size()) + " key times" + (perKey == 3 ? " (a cubic spline needs 3 per key)" : "");
+      anim.start = anim.channels.empty() ? out.times.front() : std::min(anim.start, out.times.front());
+      anim.end = anim.channels.empty() ? out.times.back() : std::max(anim.end, out.times.back());
+      anim.channels.push_back(std::move(out));
+    }
+    if (skipped > 0)
+      file.warnings.push_back(where + ": " + std::to_string(skipped) + " channel(s) of morph weights or extension targets not read");
+    file.animations.push_back(std::move(anim));
+  }
+  return {};
+}
+
+/// Key k's value (cubic spline: its middle element), `width` numbers.
+const double* keyValue(const GltfChannel& c, std::size_t k, int width) {
+  const std::size_t perKey = c.interpolation == GltfInterpolation::cubicspline ? 3 : 1;
+  return c.values.data() + (k * perKey + (perKey == 3 ? 1 : 0)) * static_cast<std::size_t>(width);
+}
+
+/// The channel's value at t, `width` numbers into out.
+void sampleChannel(const GltfChannel& c, double t, int width, double* out) {
+  const std::size_t n = c.times.size();
+  const auto copy = [&](const double* v) { std::copy(v, v + width, out); };
+  if (t <= c.times.front() || n == 1) return copy(keyValue(c, 0, width));
+  if (t >= c.times.back()) return copy(keyValue(c, n - 1, width));
+  const std::size_t k = static_cast<std::size_t>(std::upper_bound(c.times.begin(), c.times.end(), t) - c.times.begin()) - 1;
+  const double d = c.times[k + 1] - c.times[k];
+  const double s = (t - c.times[k]) / d;
+  const double* a = keyValue(c, k, width);
+  const double* b = keyValue(c, k + 1, width);
+  switch (c.interpolation) {
+    case GltfInterpolation::step: return copy(a);
+    case GltfInterpolation::linear:
+      if (c.path == GltfPath::rotation) {
+        const Quat<double> q = glm::slerp(glm::normalize(Quat<double>(a[3], a[0], a[1], a[2])), glm::normalize(Quat<double>(b[3], b[0], b[1], b[2])), s);
+        out[0] = q.x, out[1] = q.y, out[2] = q.z, out[3] = q.w;
+        return;
+      }
+      for (int i = 0; i < width; ++i) out[i] = a[i] + s * (b[i] - a[i]);
+      return;
+    case GltfInterpolation::cubicspline: {
+      const double* outTangent = a + width;  // b_k: key k's third element
+      const double* inTangent = b - width;   // a_k+1: key k+1's first element
+      const double s2 = s * s, s3 = s2 * s;
+      for (int i = 0; i < width; ++i)
+        out[i] = (2 * s3 - 3 * s2 + 1) * a[i] + (s3 - 2 * s2 + s) * d * outTangent[i] + (-2 * s3 + 3 * s2) * b[i] + (s3 - s2) * d * inTangent[i];
+      return;
+    }
+  }
 }
 
 }  // namespace
@@ -184,18 +332,58 @@ GltfLoadResult loadGltfFile(const std::filesystem::path& path) {
     file.nodes.push_back(std::move(node));
   }
   if (!warn.empty()) file.warnings.push_back(firstLine(warn));
+  if (std::string error = readAnimations(model, indexOf, file.nodes, file); !error.empty()) {
+    result.error = where + ": " + error;
+    return result;
+  }
   result.file = std::move(file);
   return result;
 }
 
 std::vector<Mat4<double>> gltfChainWorlds(const GltfFile& file) {
+  std::vector<Mat4<double>> locals;
+  locals.reserve(file.nodes.size());
+  for (const GltfNode& n : file.nodes) locals.push_back(n.local);
+  return gltfChainWorlds(file, locals);
+}
+
+std::vector<Mat4<double>> gltfChainWorlds(const GltfFile& file, std::span<const Mat4<double>> locals) {
   const Hierarchy& h = file.scene.hierarchy;
   std::vector<Mat4<double>> world(file.nodes.size(), Mat4<double>(1.0));
   for (NodeIndex i = 0; i < h.size(); ++i) {
-    const Mat4<double>& local = file.nodes[static_cast<std::size_t>(i)].local;
+    const Mat4<double>& local = locals[static_cast<std::size_t>(i)];
     world[static_cast<std::size_t>(i)] = h[i].parent == kNoParent ? local : world[static_cast<std::size_t>(h[i].parent)] * local;
   }
   return world;
+}
+
+GltfPose sampleGltfPose(const GltfFile& file, const GltfAnimation& animation, double t) {
+  GltfPose pose;
+  pose.trs.reserve(file.nodes.size());
+  for (std::size_t i = 0; i < file.nodes.size(); ++i)
+    pose.trs.push_back(file.nodes[i].fromMatrix ? file.scene.hierarchy[static_cast<NodeIndex>(i)].local.cast<double>() : file.nodes[i].trs);
+  for (const GltfChannel& c : animation.channels) {
+    TransformT<double>& trs = pose.trs[static_cast<std::size_t>(c.node)];
+    double v[4] = {};
+    sampleChannel(c, t, c.path == GltfPath::rotation ? 4 : 3, v);
+    if (c.path == GltfPath::translation) trs.position = Vec3<double>(v[0], v[1], v[2]);
+    else if (c.path == GltfPath::scale) trs.scale = Vec3<double>(v[0], v[1], v[2]);
+    else {
+      const Quat<double> q(v[3], v[0], v[1], v[2]);
+      const double len = glm::length(q);
+      trs.rotation = len > 0.0 ? q / len : Quat<double>(1.0, 0.0, 0.0, 0.0);  // a zero quaternion key: identity
+    }
+  }
+  pose.locals.reserve(file.nodes.size());
+  for (std::size_t i = 0; i < file.nodes.size(); ++i)
+    pose.locals.push_back(file.nodes[i].fromMatrix ? file.nodes[i].local : toMatrix(pose.trs[i]));
+  return pose;
+}
+
+Scene gltfPoseScene(const GltfFile& file, const GltfPose& pose) {
+  Scene scene = file.scene;
+  for (NodeIndex i = 0; i < scene.hierarchy.size(); ++i) scene.hierarchy[i].local = pose.trs[static_cast<std::size_t>(i)].cast<float>();
+  return scene;
 }
 
 }  // namespace skewlab::io
