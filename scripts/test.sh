@@ -14,6 +14,11 @@
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 skewlab_install_packages
 
+# ctest runs one test more than there are cores: many tests wait on a child process, Xvfb or
+# Chromium for part of their time, and the extra one fills that idle core time. The fuzz tests
+# take two slots each, and one at a time (tests/fuzz), so a fuzzer always has a core to itself.
+test_jobs=$(($(nproc) + 1))
+
 stage_start=$SECONDS
 skewlab_build release
 # The release suite runs under strace (opens and program starts only, filtered in the kernel), so
@@ -22,7 +27,7 @@ trace="$SKEWLAB_ROOT/build/release/package-trace.log"
 rm -f "$trace"
 (cd "$SKEWLAB_ROOT/build/release" &&
   strace --seccomp-bpf -f -qq -e signal=none -e status=successful -e trace=open,openat,execve -o "$trace" \
-    ctest --output-on-failure -j "$(nproc)" -LE packages "$@")
+    ctest --output-on-failure -j "$test_jobs" -LE packages "$@")
 if [ "$#" -eq 0 ]; then
   (cd "$SKEWLAB_ROOT/build/release" && ctest --output-on-failure -L packages)
 else
@@ -51,7 +56,7 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export LSAN_OPTIONS="suppressions=$SKEWLAB_ROOT/tests/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export FUZZ_SEED="${FUZZ_SEED:-1}" FUZZ_JOBS=1
-(cd "$SKEWLAB_ROOT/build/asan" && ctest --output-on-failure -j "$(nproc)" -LE packages "$@")
+(cd "$SKEWLAB_ROOT/build/asan" && ctest --output-on-failure -j "$test_jobs" -LE packages "$@")
 echo "skewlab: asan tests (fuzzers included): $((SECONDS - stage_start)) s" >&2
 
 echo "skewlab: core's suite as WebAssembly under node (preset web, Debian's emscripten)" >&2
@@ -59,5 +64,5 @@ stage_start=$SECONDS
 export NODE_PATH=/usr/share/nodejs  # emscripten's own JS tools import acorn from Debian's node modules
 (cd "$SKEWLAB_ROOT" && cmake --preset web >/dev/null)
 cmake --build "$SKEWLAB_ROOT/build/web" -j "$(nproc)"
-(cd "$SKEWLAB_ROOT/build/web" && ctest --output-on-failure -j "$(nproc)" "$@")
+(cd "$SKEWLAB_ROOT/build/web" && ctest --output-on-failure -j "$test_jobs" "$@")
 echo "skewlab: web build and tests: $((SECONDS - stage_start)) s" >&2

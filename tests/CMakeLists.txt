@@ -41,13 +41,18 @@ if(EMSCRIPTEN)
   return()  # preset web: core's suite only
 endif()
 
+# Benchmarks (tests/bench): built in Release when Google Benchmark and Eigen3 are found; never a CTest
+# test. Added before the suites below, with gui first among them, so that the build's two largest
+# translation units (bench_main.cpp, scenario_tests.cpp) start early instead of finishing alone.
+add_subdirectory(bench)
+
 if(SKEWLAB_BUILD_APP)
+  add_subdirectory(gui)
   add_subdirectory(cli)
   add_subdirectory(text)
   add_subdirectory(lessons)
   add_subdirectory(gltf)
   add_subdirectory(render)
-  add_subdirectory(gui)
 
   # Re-bless every golden in screenshots/ from this build: cmake --build <dir> --target bless-goldens.
   # The renderer's and `skewlab render`'s (tests/render, the cases named "golden*") and the full
@@ -62,9 +67,6 @@ endif()
 
 add_subdirectory(install)
 add_subdirectory(packages)
-
-# Benchmarks (tests/bench): built in Release when Google Benchmark and Eigen3 are found; never a CTest test.
-add_subdirectory(bench)
 
 # libFuzzer targets (tests/fuzz): clang only, off by default; see tests/fuzz/CMakeLists.txt.
 option(SKEWLAB_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang and libclang-rt)" OFF)

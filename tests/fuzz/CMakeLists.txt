@@ -66,5 +66,8 @@ foreach(target skewlab_fuzz_matrix_text skewlab_fuzz_scene_json skewlab_fuzz_dec
                                   ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzers.sh ${SKEWLAB_FUZZ_SECONDS} ${CMAKE_CURRENT_BINARY_DIR})
   # COST: with no timing history (a fresh clone) ctest -j starts the costliest tests first, so the
   # fuzzers' fixed SKEWLAB_FUZZ_SECONDS run beside the other tests instead of after them.
-  set_tests_properties("${name}" PROPERTIES LABELS fuzz TIMEOUT 3600 COST 100000)
+  # PROCESSORS 2 and one lock: under scripts/test.sh's ctest -j (cores + 1) a running fuzzer leaves
+  # room for one other test only, and the fuzzers run one after another, so each has a core for its
+  # whole SKEWLAB_FUZZ_SECONDS (libFuzzer's time limit is wall time: sharing a core would fuzz less).
+  set_tests_properties("${name}" PROPERTIES LABELS fuzz TIMEOUT 3600 COST 100000 PROCESSORS 2 RESOURCE_LOCK skewlab_fuzz)
 endforeach()
