@@ -4,16 +4,11 @@
 // the encoder, writes the trailer (+faststart: the moov index moved before the media data, so a
 // browser can start playing before the whole file arrives) and renames.
 // It does NOT scale: an odd width/height is padded by repeating the last column/row (yuv420p
-// stores chroma per 2x2 block, so its sizes must be even).
+// stores chroma per 2x2 block, so its sizes must be even), or link FFmpeg: ffmpeg_api loads it at
+// the first MP4.
 #include "encode/sequence_encoder.hpp"
 
-extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-#include <libavutil/error.h>
-#include <libavutil/opt.h>
-#include <libswscale/swscale.h>
-}
+#include "encode/ffmpeg_api.hpp"
 
 #include <cstdio>
 #include <cstring>
@@ -23,9 +18,12 @@ extern "C" {
 namespace skewlab::encode {
 namespace {
 
+// Loaded by makeMp4Encoder before any encoder exists.
+const FfmpegApi& ff() { return *loadFfmpeg().api; }
+
 std::string avError(int code) {
   char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, buf, sizeof buf);
+  ff().av_strerror(code, buf, sizeof buf);
   return buf;
 }
 
@@ -41,12 +39,12 @@ class Mp4Encoder final : public SequenceEncoder {
   }
 
   std::string open() {
-    if (avformat_alloc_output_context2(&format_, nullptr, "mp4", temp_.c_str()) < 0 || !format_)
+    if (ff().avformat_alloc_output_context2(&format_, nullptr, "mp4", temp_.c_str()) < 0 || !format_)
       return "cannot write " + path_.string() + ": libavformat has no mp4 muxer";
-    const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
+    const AVCodec* codec = ff().avcodec_find_encoder_by_name("libx264");
     if (!codec) return "cannot write " + path_.string() + ": libavcodec was built without libx264";
-    stream_ = avformat_new_stream(format_, nullptr);
-    codec_ = avcodec_alloc_context3(codec);
+    stream_ = ff().avformat_new_stream(format_, nullptr);
+    codec_ = ff().avcodec_alloc_context3(codec);
     if (!stream_ || !codec_) return "cannot write " + path_.string() + ": out of memory";
     codec_->width = evenWidth_;
     codec_->height = evenHeight_;
@@ -61,31 +59,31 @@ class Mp4Encoder final : public SequenceEncoder {
     if (format_->oformat->flags & AVFMT_GLOBALHEADER) codec_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
     // High profile at crf 23 ("veryfast" keeps encoding behind rendering; "animation" tunes for
     // flat areas and sharp edges, which is what the renderer draws).
-    av_opt_set(codec_->priv_data, "preset", "veryfast", 0);
-    av_opt_set(codec_->priv_data, "tune", "animation", 0);
-    av_opt_set(codec_->priv_data, "crf", "23", 0);
-    if (int e = avcodec_open2(codec_, codec, nullptr); e < 0) return "cannot start H.264 for " + path_.string() + ": " + avError(e);
-    if (int e = avcodec_parameters_from_context(stream_->codecpar, codec_); e < 0) return "cannot write " + path_.string() + ": " + avError(e);
+    ff().av_opt_set(codec_->priv_data, "preset", "veryfast", 0);
+    ff().av_opt_set(codec_->priv_data, "tune", "animation", 0);
+    ff().av_opt_set(codec_->priv_data, "crf", "23", 0);
+    if (int e = ff().avcodec_open2(codec_, codec, nullptr); e < 0) return "cannot start H.264 for " + path_.string() + ": " + avError(e);
+    if (int e = ff().avcodec_parameters_from_context(stream_->codecpar, codec_); e < 0) return "cannot write " + path_.string() + ": " + avError(e);
     stream_->time_base = codec_->time_base;
     stream_->avg_frame_rate = codec_->framerate;
-    if (int e = avio_open(&format_->pb, temp_.c_str(), AVIO_FLAG_WRITE); e < 0)
+    if (int e = ff().avio_open(&format_->pb, temp_.c_str(), AVIO_FLAG_WRITE); e < 0)
       return "cannot write " + path_.string() + ": " + avError(e);
     AVDictionary* muxerOptions = nullptr;
-    av_dict_set(&muxerOptions, "movflags", "+faststart", 0);
-    const int e = avformat_write_header(format_, &muxerOptions);
-    av_dict_free(&muxerOptions);
+    ff().av_dict_set(&muxerOptions, "movflags", "+faststart", 0);
+    const int e = ff().avformat_write_header(format_, &muxerOptions);
+    ff().av_dict_free(&muxerOptions);
     if (e < 0) return "cannot write " + path_.string() + ": " + avError(e);
-    frame_ = av_frame_alloc();
-    packet_ = av_packet_alloc();
+    frame_ = ff().av_frame_alloc();
+    packet_ = ff().av_packet_alloc();
     if (!frame_ || !packet_) return "cannot write " + path_.string() + ": out of memory";
     frame_->format = codec_->pix_fmt;
     frame_->width = evenWidth_;
     frame_->height = evenHeight_;
-    if (int a = av_frame_get_buffer(frame_, 0); a < 0) return "cannot write " + path_.string() + ": " + avError(a);
-    scaler_ = sws_getContext(evenWidth_, evenHeight_, AV_PIX_FMT_RGBA, evenWidth_, evenHeight_, AV_PIX_FMT_YUV420P,
+    if (int a = ff().av_frame_get_buffer(frame_, 0); a < 0) return "cannot write " + path_.string() + ": " + avError(a);
+    scaler_ = ff().sws_getContext(evenWidth_, evenHeight_, AV_PIX_FMT_RGBA, evenWidth_, evenHeight_, AV_PIX_FMT_YUV420P,
                              SWS_POINT | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT, nullptr, nullptr, nullptr);
     if (!scaler_) return "cannot write " + path_.string() + ": libswscale cannot convert RGBA to yuv420p";
-    sws_setColorspaceDetails(scaler_, sws_getCoefficients(SWS_CS_ITU709), 1, sws_getCoefficients(SWS_CS_ITU709), 0, 0,
+    ff().sws_setColorspaceDetails(scaler_, ff().sws_getCoefficients(SWS_CS_ITU709), 1, ff().sws_getCoefficients(SWS_CS_ITU709), 0, 0,
                              1 << 16, 1 << 16);
     padded_.resize(static_cast<std::size_t>(evenWidth_) * static_cast<std::size_t>(evenHeight_) * 4);
     return {};
@@ -101,10 +99,10 @@ class Mp4Encoder final : public SequenceEncoder {
       std::memcpy(dst, src, row);
       if (evenWidth_ != width_) std::memcpy(dst + row, src + row - 4, 4);
     }
-    if (int e = av_frame_make_writable(frame_); e < 0) return {error_ = "cannot encode " + path_.string() + ": " + avError(e)};
+    if (int e = ff().av_frame_make_writable(frame_); e < 0) return {error_ = "cannot encode " + path_.string() + ": " + avError(e)};
     const std::uint8_t* planes[1] = {padded_.data()};
     const int strides[1] = {static_cast<int>(evenRow)};
-    sws_scale(scaler_, planes, strides, 0, evenHeight_, frame_->data, frame_->linesize);
+    ff().sws_scale(scaler_, planes, strides, 0, evenHeight_, frame_->data, frame_->linesize);
     frame_->pts = pts_++;
     return {error_ = send(frame_)};
   }
@@ -113,11 +111,11 @@ class Mp4Encoder final : public SequenceEncoder {
     if (!error_.empty()) return {error_};
     if (pts_ == 0) return {error_ = "no frames to write to " + path_.string()};
     if (std::string e = send(nullptr); !e.empty()) return {error_ = e};
-    if (int e = av_write_trailer(format_); e < 0) return {error_ = "cannot write " + path_.string() + ": " + avError(e)};
+    if (int e = ff().av_write_trailer(format_); e < 0) return {error_ = "cannot write " + path_.string() + ": " + avError(e)};
     if (format_->pb->error < 0) return {error_ = "cannot write " + path_.string() + ": " + avError(format_->pb->error)};
-    avio_flush(format_->pb);
+    ff().avio_flush(format_->pb);
     if (format_->pb->error < 0) return {error_ = "cannot write " + path_.string() + ": " + avError(format_->pb->error)};
-    if (int e = avio_closep(&format_->pb); e < 0) return {error_ = "cannot write " + path_.string() + ": " + avError(e)};
+    if (int e = ff().avio_closep(&format_->pb); e < 0) return {error_ = "cannot write " + path_.string() + ": " + avError(e)};
     std::error_code ec;
     std::filesystem::rename(temp_, path_, ec);
     if (ec) return {error_ = "cannot write " + path_.string() + ": rename failed: " + ec.message()};
@@ -128,27 +126,27 @@ class Mp4Encoder final : public SequenceEncoder {
  private:
   // Sends a frame (nullptr: drain) and writes every packet the encoder hands back.
   std::string send(AVFrame* frame) {
-    if (int e = avcodec_send_frame(codec_, frame); e < 0) return "cannot encode " + path_.string() + ": " + avError(e);
+    if (int e = ff().avcodec_send_frame(codec_, frame); e < 0) return "cannot encode " + path_.string() + ": " + avError(e);
     for (;;) {
-      const int e = avcodec_receive_packet(codec_, packet_);
+      const int e = ff().avcodec_receive_packet(codec_, packet_);
       if (e == AVERROR(EAGAIN) || e == AVERROR_EOF) return {};
       if (e < 0) return "cannot encode " + path_.string() + ": " + avError(e);
-      av_packet_rescale_ts(packet_, codec_->time_base, stream_->time_base);
+      ff().av_packet_rescale_ts(packet_, codec_->time_base, stream_->time_base);
       packet_->stream_index = stream_->index;
-      const int w = av_interleaved_write_frame(format_, packet_);
+      const int w = ff().av_interleaved_write_frame(format_, packet_);
       if (w < 0) return "cannot write " + path_.string() + ": " + avError(w);
       if (format_->pb->error < 0) return "cannot write " + path_.string() + ": " + avError(format_->pb->error);
     }
   }
 
   void close() {
-    if (scaler_) sws_freeContext(scaler_), scaler_ = nullptr;
-    av_packet_free(&packet_);
-    av_frame_free(&frame_);
-    avcodec_free_context(&codec_);
+    if (scaler_) ff().sws_freeContext(scaler_), scaler_ = nullptr;
+    ff().av_packet_free(&packet_);
+    ff().av_frame_free(&frame_);
+    ff().avcodec_free_context(&codec_);
     if (format_) {
-      if (format_->pb) avio_closep(&format_->pb);
-      avformat_free_context(format_);
+      if (format_->pb) ff().avio_closep(&format_->pb);
+      ff().avformat_free_context(format_);
       format_ = nullptr;
     }
   }
@@ -174,7 +172,9 @@ EncoderResult makeMp4Encoder(const std::filesystem::path& path, int width, int h
   if (width <= 0 || height <= 0) return {nullptr, "cannot write " + path.string() + ": empty frames"};
   if (std::string why = fpsProblem(SequenceFormat::mp4, options.fps); !why.empty())
     return {nullptr, "cannot write " + path.string() + ": " + why};
-  av_log_set_level(AV_LOG_ERROR);
+  const FfmpegLoadResult& loaded = loadFfmpeg();
+  if (loaded.api == nullptr) return {nullptr, "cannot write " + path.string() + ": " + loaded.error};
+  ff().av_log_set_level(AV_LOG_ERROR);
   auto encoder = std::make_unique<Mp4Encoder>(path, width, height, options);
   if (std::string error = encoder->open(); !error.empty()) return {nullptr, error};
   return {std::move(encoder), {}};

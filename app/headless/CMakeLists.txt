@@ -15,7 +15,9 @@ add_library(skewlab_headless STATIC
   png_writer.cpp)
 target_include_directories(skewlab_headless PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # stb's implementations live in libstb (brought in through imgui's pkg-config "Requires: stb").
-target_link_libraries(skewlab_headless PUBLIC skewlab_render skewlab_encode PRIVATE PkgConfig::OSMESA Threads::Threads)
+# OSMesa's header only: libOSMesa is opened at the first context (osmesa_context.cpp), not linked.
+target_include_directories(skewlab_headless SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(skewlab_headless PUBLIC skewlab_render skewlab_encode PRIVATE Threads::Threads ${CMAKE_DL_LIBS})
 skewlab_warnings(skewlab_headless)
 
 add_executable(skewlab_render_demo render_demo.cpp)
