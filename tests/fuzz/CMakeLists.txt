@@ -24,18 +24,18 @@ set(SKEWLAB_FUZZ_COMPILE_FLAGS -fsanitize=fuzzer-no-link,${SKEWLAB_FUZZ_SANITIZE
 
 if(TARGET skewlab_cli AND CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address" AND CMAKE_CXX_FLAGS MATCHES
                                                                               "-fsanitize=[^ ]*undefined")
-  foreach(code skewlab_core skewlab_cli)
+  foreach(code skewlab_core skewlab_cli skewlab_gltf)
     target_compile_options(${code} PRIVATE -fsanitize=fuzzer-no-link)
   endforeach()
   add_library(skewlab_fuzz_code INTERFACE)
-  target_link_libraries(skewlab_fuzz_code INTERFACE skewlab_cli skewlab::core nlohmann_json::nlohmann_json)
+  target_link_libraries(skewlab_fuzz_code INTERFACE skewlab_cli skewlab_gltf skewlab::core nlohmann_json::nlohmann_json)
   target_include_directories(skewlab_fuzz_code INTERFACE ${PROJECT_SOURCE_DIR}/core)
 else()
-  # Core (the decompose policy uses the batch kernel, so it is in too), plus the CLI's parsers.
-  # core/io/gltf is its own library (tinygltf), not part of these targets.
+  # Core (the decompose policy uses the batch kernel, so it is in too, and core/io/gltf with Debian's
+  # tinygltf, which itself is not instrumented), plus the CLI's parsers.
   file(GLOB_RECURSE SKEWLAB_FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cpp)
-  list(FILTER SKEWLAB_FUZZ_CORE_SOURCES EXCLUDE REGEX "/io/gltf/")
   find_package(CLI11 CONFIG REQUIRED)  # scene_options defines its flags on cli::Parser
+  find_package(TinyGLTF CONFIG REQUIRED)
   add_library(skewlab_fuzz_code STATIC ${SKEWLAB_FUZZ_CORE_SOURCES}
               ${PROJECT_SOURCE_DIR}/app/cli/args.cpp
               ${PROJECT_SOURCE_DIR}/app/cli/matrix_text.cpp
@@ -43,7 +43,7 @@ else()
               ${PROJECT_SOURCE_DIR}/app/cli/scene_options.cpp)
   target_include_directories(skewlab_fuzz_code PUBLIC ${CMAKE_BINARY_DIR}/include ${PROJECT_SOURCE_DIR}/core
                                                       ${PROJECT_SOURCE_DIR}/app)
-  target_link_libraries(skewlab_fuzz_code PUBLIC glm::glm nlohmann_json::nlohmann_json CLI11::CLI11)
+  target_link_libraries(skewlab_fuzz_code PUBLIC glm::glm nlohmann_json::nlohmann_json CLI11::CLI11 TinyGLTF::TinyGLTF)
   target_compile_features(skewlab_fuzz_code PUBLIC cxx_std_20)
   target_compile_options(skewlab_fuzz_code PUBLIC ${SKEWLAB_FUZZ_COMPILE_FLAGS})
   target_link_options(skewlab_fuzz_code PUBLIC -fsanitize=${SKEWLAB_FUZZ_SANITIZERS})

@@ -1,6 +1,13 @@
-// libFuzzer target: bytes -> parseScene. On failure the error is one non-empty line starting with the
-// source name; on success serializeScene -> parseScene round-trips (same nodes, names, parents, and
-// the second serialisation equals the first). Violations trap; exceptions escaping parseScene abort.
+// libFuzzer target, the scene loaders': the same bytes go to both of them.
+//   * parseScene (skewlab's scene JSON). On failure the error is one non-empty line starting with the
+//     source name; on success serializeScene -> parseScene round-trips (same nodes, names, parents,
+//     and the second serialisation equals the first).
+//   * loadGltfBytes (JSON glTF or .glb). On failure one line starting with the source name; on
+//     success the hierarchy is parents first with one GltfNode per node, every animation channel
+//     names a TRS node and holds keys of the right shape, and sampling every animation before, at,
+//     between and after its keys gives finite local TRS.
+// The corpus holds seeds of both formats. Violations trap; an exception escaping a loader aborts.
+#include <skewlab/io/gltf/gltf_file.hpp>
 #include <skewlab/io/scene_file.hpp>
 
 #include <algorithm>
@@ -52,9 +59,55 @@ bool finiteScene(const Scene& scene) {
   return true;
 }
 
+const std::string kGltfSource = "fuzz/input.gltf";
+
+bool finite(const TransformT<double>& t) {
+  for (int i = 0; i < 3; ++i)
+    if (!std::isfinite(t.position[i]) || !std::isfinite(t.scale[i])) return false;
+  for (double c : quatComponents(t.rotation))
+    if (!std::isfinite(c)) return false;
+  return true;
+}
+
+/// The glTF loader's checks on the same bytes.
+void checkGltf(const std::uint8_t* data, std::size_t size) {
+  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  const io::GltfLoadResult loaded = io::loadGltfBytes(bytes, kGltfSource);
+  if (!loaded.file) {
+    require(!loaded.error.empty());
+    require(loaded.error.find('\n') == std::string::npos);
+    require(loaded.error.compare(0, kGltfSource.size(), kGltfSource) == 0);
+    return;
+  }
+  const io::GltfFile& f = *loaded.file;
+  const Hierarchy& h = f.scene.hierarchy;
+  require(static_cast<NodeIndex>(f.nodes.size()) == h.size());
+  for (NodeIndex i = 0; i < h.size(); ++i) require(h[i].parent == kNoParent || (h[i].parent >= 0 && h[i].parent < i));
+  for (const io::GltfAnimation& a : f.animations) {
+    require(a.channels.empty() || a.start <= a.end);
+    for (const io::GltfChannel& c : a.channels) {
+      require(c.node >= 0 && c.node < h.size());
+      require(!f.nodes[static_cast<std::size_t>(c.node)].fromMatrix);
+      const std::size_t width = c.path == io::GltfPath::rotation ? 4 : 3;
+      const std::size_t perKey = c.interpolation == io::GltfInterpolation::cubicspline ? 3 : 1;
+      require(!c.times.empty() && c.values.size() == c.times.size() * perKey * width);
+    }
+    const double mid = a.start + 0.37 * (a.end - a.start);
+    for (double t : {a.start - 1.0, a.start, mid, a.end, a.end + 1.0}) {
+      if (!std::isfinite(t)) continue;
+      const io::GltfPose pose = io::sampleGltfPose(f, a, t);
+      require(pose.trs.size() == f.nodes.size() && pose.locals.size() == f.nodes.size());
+      for (std::size_t i = 0; i < f.nodes.size(); ++i)
+        if (!f.nodes[i].fromMatrix && finite(f.nodes[i].trs)) require(finite(pose.trs[i]));
+    }
+  }
+  (void)io::gltfChainWorlds(f);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  checkGltf(data, size);
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   const SceneLoadResult loaded = parseScene(text, kSource);
   if (!loaded) {

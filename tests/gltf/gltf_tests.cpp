@@ -424,3 +424,31 @@ TEST_CASE("animations: broken channels and accessors are one line naming what is
     CHECK(std::count(cli.err.begin(), cli.err.end(), '\n') == 1);
   }
 }
+
+TEST_CASE("loadGltfBytes reads the same file from memory, and reads no other file") {
+  const std::string rig = rigFile();
+  const io::GltfLoadResult fromFile = io::loadGltfFile(write("rig-memory.gltf", rig));
+  const io::GltfLoadResult fromBytes = io::loadGltfBytes(rig, "rig-memory.gltf");
+  REQUIRE_MESSAGE(fromFile.file, fromFile.error);
+  REQUIRE_MESSAGE(fromBytes.file, fromBytes.error);
+  REQUIRE(fromBytes.file->nodes.size() == fromFile.file->nodes.size());
+  for (std::size_t i = 0; i < fromFile.file->nodes.size(); ++i) CHECK(fromBytes.file->nodes[i].local == fromFile.file->nodes[i].local);
+  REQUIRE(fromBytes.file->animations.size() == 2);
+  CHECK(fromBytes.file->animations[1].channels[1].values == fromFile.file->animations[1].channels[1].values);
+  // A .glb from memory too.
+  const io::GltfLoadResult glbBytes = io::loadGltfBytes(glb(kAbc), "abc.glb");
+  REQUIRE_MESSAGE(glbBytes.file, glbBytes.error);
+  CHECK(glbBytes.file->scene.hierarchy.size() == 3);
+  // An external buffer is not looked up from memory, even when the file exists.
+  write("exists.bin", std::string(12, '\0'));
+  const std::string external = "exists.bin";  // beside the .gltf below
+  const io::GltfLoadResult refused = io::loadGltfBytes(
+      R"({"asset":{"version":"2.0"},"buffers":[{"uri":")" + external + R"(","byteLength":12}],"nodes":[{"name":"X"}]})", "mem.gltf");
+  CHECK_FALSE(refused.file);
+  CHECK_MESSAGE(refused.error.find("mem.gltf: not a readable glTF file") == 0, refused.error);
+  CHECK(refused.error.find('\n') == std::string::npos);
+  // The same buffer from a file on disk (its folder holds exists.bin) loads: the refusal is the memory loader's.
+  CHECK(io::loadGltfFile(write("external.gltf", R"({"asset":{"version":"2.0"},"buffers":[{"uri":")" + external +
+                                                    R"(","byteLength":12}],"nodes":[{"name":"X"}]})"))
+            .file);
+}

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <set>
 
 namespace skewlab::io {
@@ -240,6 +241,22 @@ void sampleChannel(const GltfChannel& c, double t, int width, double* out) {
 
 }  // namespace
 
+namespace {
+
+/// The hierarchy and animations of a parsed model (the part of loading after tinygltf's).
+GltfLoadResult buildFile(const tinygltf::Model& model, const std::string& where, const std::string& sceneName, const std::string& warn);
+
+// Memory loads read no other file: an external buffer or image URI is refused, not looked up.
+bool noFile(const std::string&, void*) { return false; }
+std::string samePath(const std::string& path, void*) { return path; }
+bool noRead(std::vector<unsigned char>*, std::string* err, const std::string& path, void*) {
+  if (err != nullptr) *err += "external file \"" + path + "\" is not read when loading from memory\n";
+  return false;
+}
+bool noWrite(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
+
+}  // namespace
+
 GltfLoadResult loadGltfFile(const std::filesystem::path& path) {
   GltfLoadResult result;
   const std::string where = path.string();
@@ -262,6 +279,40 @@ GltfLoadResult loadGltfFile(const std::filesystem::path& path) {
     result.error = where + ": not a readable glTF file: " + (err.empty() ? std::string("tinygltf refused it") : firstLine(err));
     return result;
   }
+  return buildFile(model, where, path.stem().string(), warn);
+}
+
+GltfLoadResult loadGltfBytes(std::string_view bytes, const std::string& source) {
+  GltfLoadResult result;
+  if (bytes.size() > std::numeric_limits<unsigned int>::max()) {
+    result.error = source + ": too large for tinygltf (4 GiB at most)";
+    return result;
+  }
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(skipImage, nullptr);
+  loader.SetFsCallbacks({noFile, samePath, noRead, noWrite, nullptr});
+  std::string err, warn;
+  bool ok = false;
+  const auto length = static_cast<unsigned int>(bytes.size());
+  try {
+    ok = bytes.substr(0, 4) == "glTF"
+             ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()), length, "")
+             : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), length, "");
+  } catch (const std::exception& e) {
+    err = e.what();
+  }
+  if (!ok) {
+    result.error = source + ": not a readable glTF file: " + (err.empty() ? std::string("tinygltf refused it") : firstLine(err));
+    return result;
+  }
+  return buildFile(model, source, source, warn);
+}
+
+namespace {
+
+GltfLoadResult buildFile(const tinygltf::Model& model, const std::string& where, const std::string& sceneName, const std::string& warn) {
+  GltfLoadResult result;
   const int count = static_cast<int>(model.nodes.size());
   std::vector<int> parent(static_cast<std::size_t>(count), -1);
   for (int i = 0; i < count; ++i)
@@ -308,7 +359,7 @@ GltfLoadResult loadGltfFile(const std::filesystem::path& path) {
   }
 
   GltfFile file;
-  file.scene.name = path.stem().string();
+  file.scene.name = sceneName;
   file.scene.policy = "chain";  // glTF's rule: the plain matrix chain
   file.scene.hierarchy.reserve(static_cast<std::size_t>(count));
   std::vector<NodeIndex> indexOf(static_cast<std::size_t>(count), kNoParent);
@@ -339,6 +390,8 @@ GltfLoadResult loadGltfFile(const std::filesystem::path& path) {
   result.file = std::move(file);
   return result;
 }
+
+}  // namespace
 
 std::vector<Mat4<double>> gltfChainWorlds(const GltfFile& file) {
   std::vector<Mat4<double>> locals;

@@ -19,6 +19,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace skewlab::io {
@@ -71,6 +72,11 @@ struct GltfLoadResult {
 
 /// Reads `path` (.glb by its magic "glTF", else JSON glTF). Never throws.
 GltfLoadResult loadGltfFile(const std::filesystem::path& path);
+
+/// The same from bytes in memory (.glb by its magic, else JSON glTF), named `source` in errors and
+/// as the scene's name. Reads no file: a buffer given by an external URI is an error (embedded
+/// base64 data URIs and a .glb's BIN chunk work). Never throws.
+GltfLoadResult loadGltfBytes(std::string_view bytes, const std::string& source);
 
 /// World matrices of `file` under glTF's own rule, the plain matrix chain of the nodes' local
 /// matrices as the file gives them (double precision; a matrix node's shear included).
