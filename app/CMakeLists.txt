@@ -12,12 +12,19 @@
 # commands.cpp (the subcommand table) and main.cpp are the executable itself: commands.cpp is the
 # composition root, the one file that sees every layer, so it lives here and in no library.
 file(GLOB SKEWLAB_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+if(NOT TARGET skewlab_gltf)
+  # The browser build has no glTF reader (tinygltf is native only, core/CMakeLists.txt), so no `inspect`.
+  list(FILTER SKEWLAB_CLI_SOURCES EXCLUDE REGEX "/inspect_command\\.cpp$")
+endif()
 if(NOT EMSCRIPTEN)  # under emscripten: cmake/web_system_headers.cmake
   find_package(CLI11 CONFIG REQUIRED)  # header-only (libcli11-dev)
 endif()
 add_library(skewlab_cli STATIC ${SKEWLAB_CLI_SOURCES})
 target_include_directories(skewlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(skewlab_cli PUBLIC skewlab::core skewlab_gltf nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11)
+target_link_libraries(skewlab_cli PUBLIC skewlab::core nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11)
+if(TARGET skewlab_gltf)
+  target_link_libraries(skewlab_cli PUBLIC skewlab_gltf)
+endif()
 skewlab_warnings(skewlab_cli)
 
 add_subdirectory(text)
