@@ -47,12 +47,17 @@ bool sameStructure(const Scene& a, const Scene& b) {
   return true;
 }
 
+template <class Scalar> bool finite(const TransformT<Scalar>& t) {
+  for (int i = 0; i < 3; ++i)
+    if (!std::isfinite(t.position[i]) || !std::isfinite(t.scale[i])) return false;
+  for (Scalar c : quatComponents(t.rotation))  // never rotation[i]: see quatComponents
+    if (!std::isfinite(c)) return false;
+  return true;
+}
+
 bool finiteScene(const Scene& scene) {
   for (const auto& n : scene.hierarchy.nodes()) {
-    for (int i = 0; i < 3; ++i)
-      if (!std::isfinite(n.local.position[i]) || !std::isfinite(n.local.scale[i])) return false;
-    for (float c : quatComponents(n.local.rotation))  // never rotation[i]: see quatComponents
-      if (!std::isfinite(c)) return false;
+    if (!finite(n.local)) return false;
     if (!(n.shape.width > 0) || !(n.shape.height > 0) || !std::isfinite(n.shape.width) || !std::isfinite(n.shape.height))
       return false;
   }
@@ -60,14 +65,6 @@ bool finiteScene(const Scene& scene) {
 }
 
 const std::string kGltfSource = "fuzz/input.gltf";
-
-bool finite(const TransformT<double>& t) {
-  for (int i = 0; i < 3; ++i)
-    if (!std::isfinite(t.position[i]) || !std::isfinite(t.scale[i])) return false;
-  for (double c : quatComponents(t.rotation))
-    if (!std::isfinite(c)) return false;
-  return true;
-}
 
 /// The glTF loader's checks on the same bytes.
 void checkGltf(const std::uint8_t* data, std::size_t size) {
@@ -88,9 +85,8 @@ void checkGltf(const std::uint8_t* data, std::size_t size) {
     for (const io::GltfChannel& c : a.channels) {
       require(c.node >= 0 && c.node < h.size());
       require(!f.nodes[static_cast<std::size_t>(c.node)].fromMatrix);
-      const std::size_t width = c.path == io::GltfPath::rotation ? 4 : 3;
-      const std::size_t perKey = c.interpolation == io::GltfInterpolation::cubicspline ? 3 : 1;
-      require(!c.times.empty() && c.values.size() == c.times.size() * perKey * width);
+      const auto perKey = static_cast<std::size_t>(io::gltfValuesPerKey(c.interpolation) * io::gltfValueWidth(c.path));
+      require(!c.times.empty() && c.values.size() == c.times.size() * perKey);
     }
     const double mid = a.start + 0.37 * (a.end - a.start);
     for (double t : {a.start - 1.0, a.start, mid, a.end, a.end + 1.0}) {

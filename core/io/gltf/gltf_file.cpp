@@ -68,16 +68,11 @@ std::string localMatrix(const tinygltf::Model& m, int i, GltfNode& out) {
   return {};
 }
 
-/// The hierarchy's TRS for a node: the file's TRS, or the matrix's shear-free T R diag(f k).
-TransformT<float> hierarchyTransform(const tinygltf::Model& m, int i, GltfNode& node) {
-  const tinygltf::Node& n = m.nodes[static_cast<std::size_t>(i)];
+/// The hierarchy's TRS for a node (after localMatrix): the file's TRS, or the matrix's shear-free
+/// T R diag(f k).
+TransformT<float> hierarchyTransform(GltfNode& node) {
+  if (!node.fromMatrix) return node.trs.cast<float>();
   TransformT<double> t;
-  if (!node.fromMatrix) {
-    if (!n.translation.empty()) t.position = Vec3<double>(n.translation[0], n.translation[1], n.translation[2]);
-    if (!n.rotation.empty()) t.rotation = Quat<double>(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);
-    if (!n.scale.empty()) t.scale = Vec3<double>(n.scale[0], n.scale[1], n.scale[2]);
-    return t.cast<float>();
-  }
   const AffineDecomposition<double> d = affineDecompose(node.local);
   node.status = d.status;
   if (d.status == DecomposeStatus::not_finite) return t.cast<float>();
@@ -95,7 +90,6 @@ TransformT<float> hierarchyTransform(const tinygltf::Model& m, int i, GltfNode& 
   return t.cast<float>();
 }
 
-
 const char* typeName(int type) {
   switch (type) {
     case TINYGLTF_TYPE_SCALAR: return "SCALAR";
@@ -107,8 +101,9 @@ const char* typeName(int type) {
   }
 }
 
-/// Accessor `a` as `width` floats per element (glTF type `type`) appended to `out`, or an error.
-std::string readFloats(const tinygltf::Model& m, int a, int type, int width, std::vector<double>& out) {
+/// Accessor `a` as floats of glTF type `type` (SCALAR, VEC3 or VEC4) appended to `out`, or an error.
+std::string readFloats(const tinygltf::Model& m, int a, int type, std::vector<double>& out) {
+  const int width = type == TINYGLTF_TYPE_SCALAR ? 1 : type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
   if (a < 0 || a >= static_cast<int>(m.accessors.size()))
     return "accessor " + std::to_string(a) + " does not exist (the file has " + std::to_string(m.accessors.size()) + ")";
   const tinygltf::Accessor& acc = m.accessors[static_cast<std::size_t>(a)];
@@ -179,14 +174,13 @@ std::string readAnimations(const tinygltf::Model& m, const std::vector<NodeIndex
       else if (sampler.interpolation == "STEP") out.interpolation = GltfInterpolation::step;
       else if (sampler.interpolation == "CUBICSPLINE") out.interpolation = GltfInterpolation::cubicspline;
       else return label + ": unknown interpolation \"" + sampler.interpolation + "\"";
-      if (std::string e = readFloats(m, sampler.input, TINYGLTF_TYPE_SCALAR, 1, out.times); !e.empty()) return label + " times: " + e;
+      if (std::string e = readFloats(m, sampler.input, TINYGLTF_TYPE_SCALAR, out.times); !e.empty()) return label + " times: " + e;
       for (std::size_t k = 1; k < out.times.size(); ++k)
         if (!(out.times[k] > out.times[k - 1])) return label + ": key times do not increase (key " + std::to_string(k) + ")";
-      const bool rotation = out.path == GltfPath::rotation;
-      const int width = rotation ? 4 : 3;
-      if (std::string e = readFloats(m, sampler.output, rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3, width, out.values); !e.empty())
+      const int width = gltfValueWidth(out.path);
+      if (std::string e = readFloats(m, sampler.output, width == 4 ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3, out.values); !e.empty())
         return label + " values: " + e;
-      const std::size_t perKey = out.interpolation == GltfInterpolation::cubicspline ? 3 : 1;
+      const auto perKey = static_cast<std::size_t>(gltfValuesPerKey(out.interpolation));
       if (out.values.size() != out.times.size() * perKey * static_cast<std::size_t>(width))
         return label + ": " + std::to_string(out.values.size() / static_cast<std::size_t>(width)) + " values for " +
                std::to_string(out.times.size()) + " key times" + (perKey == 3 ? " (a cubic spline needs 3 per key)" : "");
@@ -201,23 +195,24 @@ std::string readAnimations(const tinygltf::Model& m, const std::vector<NodeIndex
   return {};
 }
 
-/// Key k's value (cubic spline: its middle element), `width` numbers.
-const double* keyValue(const GltfChannel& c, std::size_t k, int width) {
-  const std::size_t perKey = c.interpolation == GltfInterpolation::cubicspline ? 3 : 1;
-  return c.values.data() + (k * perKey + (perKey == 3 ? 1 : 0)) * static_cast<std::size_t>(width);
+/// Key k's value (cubic spline: its middle element), gltfValueWidth numbers.
+const double* keyValue(const GltfChannel& c, std::size_t k) {
+  const auto perKey = static_cast<std::size_t>(gltfValuesPerKey(c.interpolation));
+  return c.values.data() + (k * perKey + (perKey == 3 ? 1 : 0)) * static_cast<std::size_t>(gltfValueWidth(c.path));
 }
 
-/// The channel's value at t, `width` numbers into out.
-void sampleChannel(const GltfChannel& c, double t, int width, double* out) {
+/// The channel's value at t, gltfValueWidth numbers into out.
+void sampleChannel(const GltfChannel& c, double t, double* out) {
+  const int width = gltfValueWidth(c.path);
   const std::size_t n = c.times.size();
   const auto copy = [&](const double* v) { std::copy(v, v + width, out); };
-  if (t <= c.times.front() || n == 1) return copy(keyValue(c, 0, width));
-  if (t >= c.times.back()) return copy(keyValue(c, n - 1, width));
+  if (t <= c.times.front() || n == 1) return copy(keyValue(c, 0));
+  if (t >= c.times.back()) return copy(keyValue(c, n - 1));
   const std::size_t k = static_cast<std::size_t>(std::upper_bound(c.times.begin(), c.times.end(), t) - c.times.begin()) - 1;
   const double d = c.times[k + 1] - c.times[k];
   const double s = (t - c.times[k]) / d;
-  const double* a = keyValue(c, k, width);
-  const double* b = keyValue(c, k + 1, width);
+  const double* a = keyValue(c, k);
+  const double* b = keyValue(c, k + 1);
   switch (c.interpolation) {
     case GltfInterpolation::step: return copy(a);
     case GltfInterpolation::linear:
@@ -257,56 +252,62 @@ bool noWrite(std::string*, const std::string&, const std::vector<unsigned char>&
 
 }  // namespace
 
-GltfLoadResult loadGltfFile(const std::filesystem::path& path) {
-  GltfLoadResult result;
-  const std::string where = path.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    result.error = where + ": no such file";
-    return result;
-  }
+namespace {
+
+/// tinygltf's parse through `load(loader, model, err, warn)`, then buildFile; errors name `where`.
+/// `memory`: no file is read besides the bytes given (the filesystem callbacks refuse every path).
+template <class Load> GltfLoadResult parseAndBuild(Load load, const std::string& where, const std::string& sceneName, bool memory) {
   tinygltf::Model model;
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skipImage, nullptr);
+  if (memory) loader.SetFsCallbacks({noFile, samePath, noRead, noWrite, nullptr});
   std::string err, warn;
   bool ok = false;
   try {
-    ok = isBinary(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, where) : loader.LoadASCIIFromFile(&model, &err, &warn, where);
+    ok = load(loader, model, err, warn);
   } catch (const std::exception& e) {  // its JSON parser's exceptions
     err = e.what();
   }
   if (!ok) {
+    GltfLoadResult result;
     result.error = where + ": not a readable glTF file: " + (err.empty() ? std::string("tinygltf refused it") : firstLine(err));
     return result;
   }
-  return buildFile(model, where, path.stem().string(), warn);
+  return buildFile(model, where, sceneName, warn);
+}
+
+}  // namespace
+
+GltfLoadResult loadGltfFile(const std::filesystem::path& path) {
+  const std::string where = path.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    GltfLoadResult result;
+    result.error = where + ": no such file";
+    return result;
+  }
+  const bool binary = isBinary(path);
+  return parseAndBuild(
+      [&](tinygltf::TinyGLTF& loader, tinygltf::Model& model, std::string& err, std::string& warn) {
+        return binary ? loader.LoadBinaryFromFile(&model, &err, &warn, where) : loader.LoadASCIIFromFile(&model, &err, &warn, where);
+      },
+      where, path.stem().string(), false);
 }
 
 GltfLoadResult loadGltfBytes(std::string_view bytes, const std::string& source) {
-  GltfLoadResult result;
   if (bytes.size() > std::numeric_limits<unsigned int>::max()) {
+    GltfLoadResult result;
     result.error = source + ": too large for tinygltf (4 GiB at most)";
     return result;
   }
-  tinygltf::Model model;
-  tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(skipImage, nullptr);
-  loader.SetFsCallbacks({noFile, samePath, noRead, noWrite, nullptr});
-  std::string err, warn;
-  bool ok = false;
   const auto length = static_cast<unsigned int>(bytes.size());
-  try {
-    ok = bytes.substr(0, 4) == "glTF"
-             ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()), length, "")
-             : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), length, "");
-  } catch (const std::exception& e) {
-    err = e.what();
-  }
-  if (!ok) {
-    result.error = source + ": not a readable glTF file: " + (err.empty() ? std::string("tinygltf refused it") : firstLine(err));
-    return result;
-  }
-  return buildFile(model, source, source, warn);
+  return parseAndBuild(
+      [&](tinygltf::TinyGLTF& loader, tinygltf::Model& model, std::string& err, std::string& warn) {
+        return bytes.substr(0, 4) == "glTF"
+                   ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()), length, "")
+                   : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), length, "");
+      },
+      source, source, true);
 }
 
 namespace {
@@ -378,7 +379,7 @@ GltfLoadResult buildFile(const tinygltf::Model& model, const std::string& where,
     Hierarchy::Node h;
     h.name = name;
     h.parent = parent[static_cast<std::size_t>(i)] == -1 ? kNoParent : indexOf[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
-    h.local = hierarchyTransform(model, i, node);
+    h.local = hierarchyTransform(node);
     indexOf[static_cast<std::size_t>(i)] = file.scene.hierarchy.add(std::move(h));
     file.nodes.push_back(std::move(node));
   }
@@ -418,7 +419,7 @@ GltfPose sampleGltfPose(const GltfFile& file, const GltfAnimation& animation, do
   for (const GltfChannel& c : animation.channels) {
     TransformT<double>& trs = pose.trs[static_cast<std::size_t>(c.node)];
     double v[4] = {};
-    sampleChannel(c, t, c.path == GltfPath::rotation ? 4 : 3, v);
+    sampleChannel(c, t, v);
     if (c.path == GltfPath::translation) trs.position = Vec3<double>(v[0], v[1], v[2]);
     else if (c.path == GltfPath::scale) trs.scale = Vec3<double>(v[0], v[1], v[2]);
     else {

@@ -41,8 +41,13 @@ enum class GltfPath { translation, rotation, scale };
 /// A sampler's interpolation (glTF 2.0, 3.11): LINEAR (slerp for rotations), STEP, CUBICSPLINE.
 enum class GltfInterpolation { linear, step, cubicspline };
 
-/// One channel with its sampler's keys. `values` holds, per key, 3 numbers (translation, scale) or 4
-/// (rotation, x y z w as in the file); a cubic spline holds in-tangent, value, out-tangent per key.
+/// Numbers per value of a channel on `path`: 4 for a rotation (x y z w), 3 otherwise.
+constexpr int gltfValueWidth(GltfPath path) { return path == GltfPath::rotation ? 4 : 3; }
+/// Values per key: a cubic spline stores in-tangent, value, out-tangent; the others one value.
+constexpr int gltfValuesPerKey(GltfInterpolation interpolation) { return interpolation == GltfInterpolation::cubicspline ? 3 : 1; }
+
+/// One channel with its sampler's keys. `values` holds gltfValuesPerKey values of gltfValueWidth
+/// numbers per key, in the file's order.
 struct GltfChannel {
   NodeIndex node = kNoParent;  // the hierarchy's index of the animated node
   GltfPath path = GltfPath::translation;
