@@ -57,9 +57,9 @@ struct ShearCause {
 ShearCause causeOf(const Hierarchy& h, const std::vector<Mat4<double>>& locals, NodeIndex i) {
   ShearCause c;
   for (NodeIndex a = h[i].parent; a != kNoParent; a = h[a].parent)
-    if (nonUniform(localScale(locals[static_cast<std::size_t>(a)]))) {
+    if (const Vec3<double> scale = localScale(locals[static_cast<std::size_t>(a)]); nonUniform(scale)) {
       c.ancestor = a;
-      c.ancestorScale = localScale(locals[static_cast<std::size_t>(a)]);
+      c.ancestorScale = scale;
       break;
     }
   const Quat<double> q = glm::normalize(Quat<double>(h[i].local.rotation));
@@ -104,9 +104,9 @@ Pose evaluatePose(const io::GltfFile& f, const io::GltfAnimation* animation, dou
 }
 
 /// "B shears by 12.34 deg: ..." for node i of the pose.
-std::string shearSentence(const Pose& p, const std::vector<Mat4<double>>& locals, NodeIndex i, bool parentShears, double dropped) {
+std::string shearSentence(const Pose& p, NodeIndex i, bool parentShears, double dropped) {
   const Hierarchy& h = p.scene.hierarchy;
-  const ShearCause c = causeOf(h, locals, i);
+  const ShearCause c = causeOf(h, p.locals, i);
   std::string s = h[i].name + " shears by " + fixed(largestSkew(diagnoseBasis(p.chain[static_cast<std::size_t>(i)])), 2) + " deg: ";
   if (parentShears) s += "it inherits " + h[h[i].parent].name + "'s shear";
   else if (c.ancestor)
@@ -132,6 +132,7 @@ double reportPose(const io::GltfFile& f, const Pose& pose, const InspectOptions&
   const Hierarchy& h = pose.scene.hierarchy;
   double worst = 0.0;
   std::vector<NodeIndex> shearing;
+  std::vector<bool> shears(static_cast<std::size_t>(h.size()), false);
   nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
   std::string table;
   for (NodeIndex i = 0; i < h.size(); ++i) {
@@ -139,8 +140,10 @@ double reportPose(const io::GltfFile& f, const Pose& pose, const InspectOptions&
     const BasisDiagnostics<float> p = diagnoseBasis(pose.policy.world[static_cast<std::size_t>(i)]);
     const double skew = largestSkew(g);
     worst = std::max(worst, std::isfinite(skew) ? skew : 0.0);
-    const bool shears = skew >= kShownSkewDeg;
-    if (shears) shearing.push_back(i);
+    if (skew >= kShownSkewDeg) {
+      shears[static_cast<std::size_t>(i)] = true;
+      shearing.push_back(i);
+    }
     const io::GltfNode& n = f.nodes[static_cast<std::size_t>(i)];
     nlohmann::ordered_json node;
     node["name"] = h[i].name;
@@ -149,7 +152,7 @@ double reportPose(const io::GltfFile& f, const Pose& pose, const InspectOptions&
     node["local"] = n.fromMatrix ? "matrix" : "trs";
     node["world"] = jsonRows(pose.chain[static_cast<std::size_t>(i)]);
     node.update(jsonDiagnostics(g));
-    node["shears"] = shears;
+    node["shears"] = bool(shears[static_cast<std::size_t>(i)]);
     nlohmann::ordered_json under{{"world", jsonRows(pose.policy.world[static_cast<std::size_t>(i)])}};
     under.update(jsonDiagnostics(p));
     node[o.policy] = std::move(under);
@@ -184,8 +187,8 @@ double reportPose(const io::GltfFile& f, const Pose& pose, const InspectOptions&
               << "\"): --at T or --sample N reads them\n";
   if (shearing.empty()) std::cout << "\nno node shears under glTF's chain.\n";
   for (NodeIndex i : shearing) {
-    const bool parentShears = h[i].parent != kNoParent && std::find(shearing.begin(), shearing.end(), h[i].parent) != shearing.end();
-    std::cout << "\n" << shearSentence(pose, pose.locals, i, parentShears, f.nodes[static_cast<std::size_t>(i)].shearDropped) << "\n";
+    const bool parentShears = h[i].parent != kNoParent && shears[static_cast<std::size_t>(h[i].parent)];
+    std::cout << "\n" << shearSentence(pose, i, parentShears, f.nodes[static_cast<std::size_t>(i)].shearDropped) << "\n";
   }
   return worst;
 }
@@ -193,16 +196,17 @@ double reportPose(const io::GltfFile& f, const Pose& pose, const InspectOptions&
 /// --sample N: every node's largest skew over N evenly spaced times, and when; returns the largest.
 double reportSamples(const io::GltfFile& f, const io::GltfAnimation& a, const InspectOptions& o) {
   const int n = a.end > a.start ? *o.samples : 1;
+  const auto timeOf = [&](int j) { return n == 1 ? a.start : a.start + (a.end - a.start) * j / (n - 1); };
   const std::size_t count = f.nodes.size();
   std::vector<double> chainMax(count, 0.0), chainAt(count, a.start), policyMax(count, 0.0), policyAt(count, a.start);
+  std::vector<int> chainSample(count, 0);  // the sample of chainMax, whose pose explains the shear
   for (int j = 0; j < n; ++j) {
-    const double t = n == 1 ? a.start : a.start + (a.end - a.start) * j / (n - 1);
-    const Pose pose = evaluatePose(f, &a, t, o.policy);
+    const Pose pose = evaluatePose(f, &a, timeOf(j), o.policy);
     for (std::size_t i = 0; i < count; ++i) {
       const double g = largestSkew(diagnoseBasis(pose.chain[i]));
       const double p = largestSkew(diagnoseBasis(pose.policy.world[i]));
-      if (std::isfinite(g) && g > chainMax[i]) chainMax[i] = g, chainAt[i] = t;
-      if (std::isfinite(p) && p > policyMax[i]) policyMax[i] = p, policyAt[i] = t;
+      if (std::isfinite(g) && g > chainMax[i]) chainMax[i] = g, chainAt[i] = timeOf(j), chainSample[i] = j;
+      if (std::isfinite(p) && p > policyMax[i]) policyMax[i] = p, policyAt[i] = timeOf(j);
     }
   }
   const Hierarchy& h = f.scene.hierarchy;
@@ -243,16 +247,27 @@ double reportSamples(const io::GltfFile& f, const io::GltfAnimation& a, const In
     std::cout << pad(h[k].name, 16) << pad(h[k].parent == kNoParent ? "-" : h[h[k].parent].name, 16) << pad(fixed(chainMax[i], 2), 16)
               << pad(fixed(chainAt[i], 3), 9) << pad(fixed(policyMax[i], 2), 16) << fixed(policyAt[i], 3) << "\n";
   }
-  bool any = false;
-  for (std::size_t i = 0; i < count; ++i) {
-    if (chainMax[i] < kShownSkewDeg) continue;
-    any = true;
-    const auto k = static_cast<NodeIndex>(i);
-    const Pose pose = evaluatePose(f, &a, chainAt[i], o.policy);
-    const bool parentShears = h[k].parent != kNoParent && largestSkew(diagnoseBasis(pose.chain[static_cast<std::size_t>(h[k].parent)])) >= kShownSkewDeg;
-    std::cout << "\nat t = " << fixed(chainAt[i], 3) << " s: " << shearSentence(pose, pose.locals, k, parentShears, f.nodes[i].shearDropped)
-              << "\n";
+  // Each shearing node is explained from the pose of its worst sample. Every such pose is evaluated
+  // once, however many nodes share it; the sentences are then printed in node order.
+  std::vector<std::string> sentences(count);
+  std::vector<std::vector<std::size_t>> bySample(static_cast<std::size_t>(n));
+  for (std::size_t i = 0; i < count; ++i)
+    if (chainMax[i] >= kShownSkewDeg) bySample[static_cast<std::size_t>(chainSample[i])].push_back(i);
+  for (int j = 0; j < n; ++j) {
+    if (bySample[static_cast<std::size_t>(j)].empty()) continue;
+    const Pose pose = evaluatePose(f, &a, timeOf(j), o.policy);
+    for (std::size_t i : bySample[static_cast<std::size_t>(j)]) {
+      const auto k = static_cast<NodeIndex>(i);
+      const bool parentShears = h[k].parent != kNoParent && largestSkew(diagnoseBasis(pose.chain[static_cast<std::size_t>(h[k].parent)])) >= kShownSkewDeg;
+      sentences[i] = "at t = " + fixed(chainAt[i], 3) + " s: " + shearSentence(pose, k, parentShears, f.nodes[i].shearDropped);
+    }
   }
+  bool any = false;
+  for (const std::string& sentence : sentences)
+    if (!sentence.empty()) {
+      any = true;
+      std::cout << "\n" << sentence << "\n";
+    }
   if (!any) std::cout << "\nno node shears under glTF's chain at any sampled time.\n";
   return worst;
 }
